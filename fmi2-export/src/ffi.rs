@@ -1,0 +1,1103 @@
+//! The C side: one generic function per FMI 2.0 entry point, and the [`export_fmi2_cs!`] macro
+//! that exports them for a concrete model from a cdylib.
+//!
+//! Every function checks its pointers before use, runs the call inside `catch_unwind` so that a
+//! panic never crosses the C boundary (it becomes fmi2Error with a logged message, and the
+//! instance goes to the error state), and never writes to stdout or stderr.
+
+use crate::instance::{allowed, Instance, MachineState, TypeGroup, INSTANCE_TAG};
+use crate::logger::Logger;
+use crate::state::{Snapshot, SNAPSHOT_TAG};
+use crate::types::*;
+use crate::Model;
+use std::cell::{Cell, RefCell};
+use std::ffi::CStr;
+use std::os::raw::c_char;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::path::PathBuf;
+use std::sync::Once;
+
+thread_local! {
+    static IN_FMI_CALL: Cell<bool> = const { Cell::new(false) };
+    static LAST_PANIC: RefCell<String> = const { RefCell::new(String::new()) };
+}
+
+/// A panic hook that keeps panics inside FMI calls off stderr (their message is logged through
+/// the importer's callback instead) and leaves every other panic to the previous hook. It is the
+/// library's only process-wide state and holds no instance data.
+fn install_panic_hook() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_FMI_CALL.with(|c| c.get()) {
+                let msg = info
+                    .payload()
+                    .downcast_ref::<&str>()
+                    .map(|s| s.to_string())
+                    .or_else(|| info.payload().downcast_ref::<String>().cloned())
+                    .unwrap_or_else(|| "unknown panic".into());
+                let location = info
+                    .location()
+                    .map(|l| format!(" at {}:{}", l.file(), l.line()))
+                    .unwrap_or_default();
+                LAST_PANIC.with(|p| *p.borrow_mut() = format!("{msg}{location}"));
+            } else {
+                previous(info);
+            }
+        }));
+    });
+}
+
+/// Run `f`, turning a panic into `Err(message)`.
+fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
+    install_panic_hook();
+    let was = IN_FMI_CALL.with(|c| c.replace(true));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_FMI_CALL.with(|c| c.set(was));
+    r.map_err(|_| LAST_PANIC.with(|p| std::mem::take(&mut *p.borrow_mut())))
+}
+
+/// Resolve `c` to an instance and run `f` on it, guarded.
+///
+/// # Safety
+/// `c` must be null or a pointer returned by this library's fmi2Instantiate and not yet freed.
+unsafe fn with_instance<M: Model + Clone>(
+    c: fmi2Component,
+    function: &str,
+    f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
+) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Error; // no instance, so no logger to say why
+    }
+    let inst = &mut *(c as *mut Instance<M>);
+    if inst.tag != INSTANCE_TAG {
+        return fmi2Error;
+    }
+    let ptr = inst as *mut Instance<M>;
+    match guarded(|| f(&mut *ptr)) {
+        Ok(s) => s,
+        Err(panic) => {
+            let inst = &mut *ptr;
+            inst.state = MachineState::Error;
+            inst.log.error(&format!("{function}: internal error (panic: {panic}); the instance is now in the error state, call fmi2Reset or fmi2FreeInstance"));
+            fmi2Error
+        }
+    }
+}
+
+/// A slice from a C array, refusing a null pointer with a non-zero length.
+unsafe fn slice<'a, T>(
+    inst_log: &Logger,
+    function: &str,
+    what: &str,
+    ptr: *const T,
+    n: usize,
+) -> Result<&'a [T], fmi2Status> {
+    if n == 0 {
+        Ok(&[])
+    } else if ptr.is_null() {
+        inst_log.error(&format!(
+            "{function}: {what} is a null pointer but its length is {n}"
+        ));
+        Err(fmi2Error)
+    } else {
+        Ok(std::slice::from_raw_parts(ptr, n))
+    }
+}
+
+unsafe fn slice_mut<'a, T>(
+    inst_log: &Logger,
+    function: &str,
+    what: &str,
+    ptr: *mut T,
+    n: usize,
+) -> Result<&'a mut [T], fmi2Status> {
+    if n == 0 {
+        Ok(&mut [])
+    } else if ptr.is_null() {
+        inst_log.error(&format!(
+            "{function}: {what} is a null pointer but its length is {n}"
+        ));
+        Err(fmi2Error)
+    } else {
+        Ok(std::slice::from_raw_parts_mut(ptr, n))
+    }
+}
+
+unsafe fn c_str<'a>(p: fmi2String) -> Option<&'a str> {
+    if p.is_null() {
+        None
+    } else {
+        CStr::from_ptr(p).to_str().ok()
+    }
+}
+
+/// The resources folder from fmuResourceLocation (a `file:` URI, or a plain path).
+fn resource_path(location: &str) -> Option<PathBuf> {
+    if location.starts_with("file:") {
+        if let Ok(u) = url::Url::parse(location) {
+            if let Ok(p) = u.to_file_path() {
+                return Some(p);
+            }
+        }
+        // "file:/path" without authority, as some importers write it
+        return Some(PathBuf::from(location.trim_start_matches("file:")));
+    }
+    Some(PathBuf::from(location))
+}
+
+pub fn get_types_platform() -> *const c_char {
+    c"default".as_ptr()
+}
+
+pub fn get_version() -> *const c_char {
+    c"2.0".as_ptr()
+}
+
+/// # Safety
+/// The arguments must follow the FMI 2.0 contract of fmi2Instantiate (strings NUL-terminated or
+/// null, `functions` null or pointing to a valid callback struct).
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn instantiate<M: Model + Clone>(
+    instance_name: fmi2String,
+    fmu_type: fmi2Type,
+    guid: fmi2String,
+    resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    if functions.is_null() {
+        return std::ptr::null_mut();
+    }
+    let functions = *functions;
+    if functions.logger.is_none() {
+        return std::ptr::null_mut(); // FMI 2.0 requires a logger; there is nowhere to say why
+    }
+    let name = c_str(instance_name).unwrap_or("");
+    let log = Logger::new(
+        functions.logger,
+        functions.componentEnvironment,
+        if name.is_empty() { "(unnamed)" } else { name },
+        logging_on != 0,
+    );
+    let r = guarded(|| -> Result<Box<Instance<M>>, (Option<Logger>, String)> {
+        if instance_name.is_null() || name.is_empty() {
+            return Err((
+                Some(log),
+                "fmi2Instantiate: instanceName must be a non-empty string".into(),
+            ));
+        }
+        if fmu_type != fmi2CoSimulation {
+            let what = if fmu_type == fmi2ModelExchange {
+                "Model Exchange".to_string()
+            } else {
+                format!("fmuType {fmu_type}")
+            };
+            return Err((Some(log), format!("fmi2Instantiate: this FMU supports Co-Simulation only, but {what} was requested")));
+        }
+        let Some(guid) = c_str(guid) else {
+            return Err((
+                Some(log),
+                "fmi2Instantiate: fmuGUID is a null pointer".into(),
+            ));
+        };
+        let resources = c_str(resource_location).and_then(resource_path);
+        Instance::<M>::new(log, guid, resources.as_deref())
+            .map(Box::new)
+            .map_err(|(l, m)| (Some(l), m))
+    });
+    match r {
+        Ok(Ok(inst)) => Box::into_raw(inst) as fmi2Component,
+        Ok(Err((log, msg))) => {
+            if let Some(log) = log {
+                log.error(&msg);
+            }
+            std::ptr::null_mut()
+        }
+        Err(panic) => {
+            Logger::new(functions.logger, functions.componentEnvironment, name, true)
+                .error(&format!("fmi2Instantiate: internal error (panic: {panic})"));
+            std::ptr::null_mut()
+        }
+    }
+}
+
+/// # Safety
+/// `c` must be null or a live instance of this library.
+pub unsafe fn free_instance<M: Model + Clone>(c: fmi2Component) {
+    if c.is_null() || (*(c as *mut Instance<M>)).tag != INSTANCE_TAG {
+        return;
+    }
+    let _ = guarded(|| {
+        let mut inst = Box::from_raw(c as *mut Instance<M>);
+        inst.log.event("fmi2FreeInstance");
+        inst.tag = 0; // a second free of the same pointer is then refused, if the memory survives
+        drop(inst);
+    });
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_debug_logging<M: Model + Clone>(
+    c: fmi2Component,
+    on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetDebugLogging", |inst| {
+        let cats = match slice(
+            &inst.log,
+            "fmi2SetDebugLogging",
+            "categories",
+            categories,
+            n,
+        ) {
+            Ok(c) => c,
+            Err(s) => return s,
+        };
+        if cats.is_empty() {
+            inst.log.set_all(on != 0);
+            return fmi2OK;
+        }
+        // Check all names before switching any, so a refused call changes nothing.
+        let mut names = Vec::with_capacity(cats.len());
+        for &p in cats {
+            match c_str(p) {
+                Some(s) => names.push(s),
+                None => {
+                    inst.log.error(
+                        "fmi2SetDebugLogging: a category name is a null pointer or not UTF-8",
+                    );
+                    return fmi2Error;
+                }
+            }
+        }
+        let mut trial = Logger::new(None, std::ptr::null_mut(), "", false);
+        for name in &names {
+            if let Err(e) = trial.set_category(name, true) {
+                inst.log.error(&format!("fmi2SetDebugLogging: {e}"));
+                return fmi2Error;
+            }
+        }
+        for name in names {
+            let _ = inst.log.set_category(name, on != 0);
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn setup_experiment<M: Model + Clone>(
+    c: fmi2Component,
+    tol_defined: fmi2Boolean,
+    tol: fmi2Real,
+    start: fmi2Real,
+    stop_defined: fmi2Boolean,
+    stop: fmi2Real,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetupExperiment", |inst| {
+        inst.log.call(|| format!("fmi2SetupExperiment(toleranceDefined={tol_defined}, tolerance={tol}, startTime={start}, stopTimeDefined={stop_defined}, stopTime={stop})"));
+        inst.setup_experiment(
+            (tol_defined != 0).then_some(tol),
+            start,
+            (stop_defined != 0).then_some(stop),
+        )
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn enter_initialization_mode<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2EnterInitializationMode", |inst| {
+        inst.enter_initialization_mode()
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn exit_initialization_mode<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2ExitInitializationMode", |inst| {
+        inst.exit_initialization_mode()
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn terminate<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Terminate", |inst| inst.terminate())
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn reset<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2Reset", |inst| inst.reset())
+}
+
+macro_rules! getter {
+    ($fname:ident, $cname:literal, $ty:ty, $group:expr, $conv:expr) => {
+        /// # Safety
+        /// FMI 2.0 contract.
+        pub unsafe fn $fname<M: Model + Clone>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *mut $ty,
+        ) -> fmi2Status {
+            with_instance::<M>(c, $cname, |inst| {
+                let vrs = match slice(&inst.log, $cname, "vr", vr, n) {
+                    Ok(v) => v,
+                    Err(s) => return s,
+                };
+                let out = match slice_mut(&inst.log, $cname, "value", value, n) {
+                    Ok(v) => v,
+                    Err(s) => return s,
+                };
+                let conv: fn(f64) -> $ty = $conv;
+                inst.get($cname, $group, vrs, |i, v| out[i] = conv(v))
+            })
+        }
+    };
+}
+
+getter!(get_real, "fmi2GetReal", fmi2Real, TypeGroup::Real, |v| v);
+getter!(
+    get_integer,
+    "fmi2GetInteger",
+    fmi2Integer,
+    TypeGroup::Integer,
+    |v| v as fmi2Integer
+);
+getter!(
+    get_boolean,
+    "fmi2GetBoolean",
+    fmi2Boolean,
+    TypeGroup::Boolean,
+    |v| if v != 0.0 { fmi2True } else { fmi2False }
+);
+
+macro_rules! setter {
+    ($fname:ident, $cname:literal, $ty:ty, $group:expr, $conv:expr) => {
+        /// # Safety
+        /// FMI 2.0 contract.
+        pub unsafe fn $fname<M: Model + Clone>(
+            c: fmi2Component,
+            vr: *const fmi2ValueReference,
+            n: usize,
+            value: *const $ty,
+        ) -> fmi2Status {
+            with_instance::<M>(c, $cname, |inst| {
+                let vrs = match slice(&inst.log, $cname, "vr", vr, n) {
+                    Ok(v) => v,
+                    Err(s) => return s,
+                };
+                let vals = match slice(&inst.log, $cname, "value", value, n) {
+                    Ok(v) => v,
+                    Err(s) => return s,
+                };
+                let conv: fn($ty) -> f64 = $conv;
+                // A Vec is fine here: setting values is not on the allocation-free path (doStep is).
+                let vals: Vec<f64> = vals.iter().map(|&v| conv(v)).collect();
+                inst.set($cname, $group, vrs, &vals)
+            })
+        }
+    };
+}
+
+setter!(set_real, "fmi2SetReal", fmi2Real, TypeGroup::Real, |v| v);
+setter!(
+    set_integer,
+    "fmi2SetInteger",
+    fmi2Integer,
+    TypeGroup::Integer,
+    |v| v as f64
+);
+setter!(
+    set_boolean,
+    "fmi2SetBoolean",
+    fmi2Boolean,
+    TypeGroup::Boolean,
+    |v| if v != 0 { 1.0 } else { 0.0 }
+);
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_string<M: Model + Clone>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetString", |inst| {
+        let vrs = match slice(&inst.log, "fmi2GetString", "vr", vr, n) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        if slice_mut(&inst.log, "fmi2GetString", "value", value, n).is_err() {
+            return fmi2Error;
+        }
+        // This FMU has no String variables: any value reference is refused with its reason.
+        inst.get("fmi2GetString", TypeGroup::String, vrs, |_, _| {})
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_string<M: Model + Clone>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    n: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetString", |inst| {
+        let vrs = match slice(&inst.log, "fmi2SetString", "vr", vr, n) {
+            Ok(v) => v,
+            Err(s) => return s,
+        };
+        if slice(&inst.log, "fmi2SetString", "value", value, n).is_err() {
+            return fmi2Error;
+        }
+        inst.set(
+            "fmi2SetString",
+            TypeGroup::String,
+            vrs,
+            &vec![0.0; vrs.len()],
+        )
+    })
+}
+
+unsafe fn snapshot_ref<'a>(p: fmi2FMUstate) -> Option<&'a mut Snapshot> {
+    if p.is_null() {
+        return None;
+    }
+    let s = &mut *(p as *mut Snapshot);
+    (s.tag == SNAPSHOT_TAG).then_some(s)
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_fmu_state<M: Model + Clone>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetFMUstate", |inst| {
+        if let Err(s) = inst.check_state("fmi2GetFMUstate", allowed::ANY) {
+            return s;
+        }
+        if state.is_null() {
+            inst.log
+                .error("fmi2GetFMUstate: FMUstate is a null pointer");
+            return fmi2Error;
+        }
+        let snap = inst.snapshot();
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+        } else if let Some(existing) = snapshot_ref(*state) {
+            *existing = snap;
+        } else {
+            inst.log
+                .error("fmi2GetFMUstate: *FMUstate is neither NULL nor a state made by this FMU");
+            return fmi2Error;
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_fmu_state<M: Model + Clone>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetFMUstate", |inst| {
+        if let Err(s) = inst.check_state("fmi2SetFMUstate", allowed::ANY) {
+            return s;
+        }
+        match snapshot_ref(state) {
+            Some(snap) => inst.restore("fmi2SetFMUstate", snap),
+            None => {
+                inst.log
+                    .error("fmi2SetFMUstate: FMUstate is NULL or not a state made by this FMU");
+                fmi2Error
+            }
+        }
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn free_fmu_state<M: Model + Clone>(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2FreeFMUstate", |inst| {
+        if state.is_null() || (*state).is_null() {
+            return fmi2OK; // nothing to free
+        }
+        match snapshot_ref(*state) {
+            Some(snap) => {
+                snap.tag = 0;
+                drop(Box::from_raw(snap as *mut Snapshot));
+                *state = std::ptr::null_mut();
+                fmi2OK
+            }
+            None => {
+                inst.log
+                    .error("fmi2FreeFMUstate: FMUstate is not a state made by this FMU");
+                fmi2Error
+            }
+        }
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn serialized_fmu_state_size<M: Model + Clone>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
+        let Some(snap) = snapshot_ref(state) else {
+            inst.log.error(
+                "fmi2SerializedFMUstateSize: FMUstate is NULL or not a state made by this FMU",
+            );
+            return fmi2Error;
+        };
+        if size.is_null() {
+            inst.log
+                .error("fmi2SerializedFMUstateSize: size is a null pointer");
+            return fmi2Error;
+        }
+        *size = snap.serialize(inst.info.model_identifier, &inst.guid).len();
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn serialize_fmu_state<M: Model + Clone>(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    out: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SerializeFMUstate", |inst| {
+        let Some(snap) = snapshot_ref(state) else {
+            inst.log
+                .error("fmi2SerializeFMUstate: FMUstate is NULL or not a state made by this FMU");
+            return fmi2Error;
+        };
+        let bytes = snap.serialize(inst.info.model_identifier, &inst.guid);
+        if size < bytes.len() {
+            inst.log.error(&format!(
+                "fmi2SerializeFMUstate: the buffer holds {size} bytes, the state needs {}",
+                bytes.len()
+            ));
+            return fmi2Error;
+        }
+        let dst = match slice_mut(
+            &inst.log,
+            "fmi2SerializeFMUstate",
+            "serializedState",
+            out as *mut u8,
+            bytes.len(),
+        ) {
+            Ok(d) => d,
+            Err(s) => return s,
+        };
+        dst.copy_from_slice(&bytes);
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn deserialize_fmu_state<M: Model + Clone>(
+    c: fmi2Component,
+    data: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2DeSerializeFMUstate", |inst| {
+        let bytes = match slice(
+            &inst.log,
+            "fmi2DeSerializeFMUstate",
+            "serializedState",
+            data as *const u8,
+            size,
+        ) {
+            Ok(b) => b,
+            Err(s) => return s,
+        };
+        if state.is_null() {
+            inst.log
+                .error("fmi2DeSerializeFMUstate: FMUstate is a null pointer");
+            return fmi2Error;
+        }
+        let snap = match Snapshot::deserialize(bytes, inst.info.model_identifier, &inst.guid) {
+            Ok(s) => s,
+            Err(e) => {
+                inst.log.error(&format!("fmi2DeSerializeFMUstate: {e}"));
+                return fmi2Error;
+            }
+        };
+        if snap.values.len() != inst.values.len() || MachineState::from_u8(snap.machine).is_none() {
+            inst.log.error("fmi2DeSerializeFMUstate: the serialized state does not fit this instance's variables");
+            return fmi2Error;
+        }
+        // Check the model part now, so a bad state is refused here rather than at fmi2SetFMUstate.
+        let mut probe = inst.model.clone();
+        if let Err(e) = probe.restore_state(&snap.values, &snap.model) {
+            inst.log.error(&format!("fmi2DeSerializeFMUstate: {e}"));
+            return fmi2Error;
+        }
+        if (*state).is_null() {
+            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+        } else if let Some(existing) = snapshot_ref(*state) {
+            *existing = snap;
+        } else {
+            inst.log.error(
+                "fmi2DeSerializeFMUstate: *FMUstate is neither NULL nor a state made by this FMU",
+            );
+            return fmi2Error;
+        }
+        fmi2OK
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_directional_derivative<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetDirectionalDerivative", |inst| {
+        inst.log.error("fmi2GetDirectionalDerivative is not supported (providesDirectionalDerivative=\"false\")");
+        fmi2Error
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn set_real_input_derivatives<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2SetRealInputDerivatives", |inst| {
+        inst.log.error("fmi2SetRealInputDerivatives is not supported (canInterpolateInputs=\"false\"): inputs are held constant over a step");
+        fmi2Error
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_real_output_derivatives<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2GetRealOutputDerivatives", |inst| {
+        inst.log.error(
+            "fmi2GetRealOutputDerivatives is not supported (maxOutputDerivativeOrder=\"0\")",
+        );
+        fmi2Error
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn do_step<M: Model + Clone>(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_prior: fmi2Boolean,
+) -> fmi2Status {
+    with_instance::<M>(c, "fmi2DoStep", |inst| {
+        inst.log.call(|| {
+            format!("fmi2DoStep(currentCommunicationPoint={t}, communicationStepSize={h})")
+        });
+        inst.do_step(t, h)
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn cancel_step<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+    with_instance::<M>(c, "fmi2CancelStep", |inst| {
+        inst.log.error("fmi2CancelStep: this FMU never runs a step asynchronously (canRunAsynchronuously=\"false\"), so there is no step to cancel");
+        fmi2Error
+    })
+}
+
+unsafe fn status_common<M: Model + Clone, T>(
+    c: fmi2Component,
+    function: &str,
+    kind: fmi2StatusKind,
+    value: *mut T,
+    answer: impl FnOnce(&Instance<M>, fmi2StatusKind) -> Option<T>,
+) -> fmi2Status {
+    with_instance::<M>(c, function, |inst| {
+        if let Err(s) = inst.check_state(function, allowed::STATUS) {
+            return s;
+        }
+        if value.is_null() {
+            inst.log
+                .error(&format!("{function}: value is a null pointer"));
+            return fmi2Error;
+        }
+        match answer(inst, kind) {
+            Some(v) => {
+                *value = v;
+                fmi2OK
+            }
+            None => {
+                inst.log.discard(&format!("{function}: status kind {kind} is not available from this FMU (it never returns fmi2Pending)"));
+                fmi2Discard
+            }
+        }
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_status<M: Model + Clone>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
+    status_common::<M, _>(c, "fmi2GetStatus", kind, value, |_, _| None)
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_real_status<M: Model + Clone>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    status_common::<M, _>(c, "fmi2GetRealStatus", kind, value, |inst, k| {
+        (k == fmi2LastSuccessfulTime).then_some(inst.time)
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_integer_status<M: Model + Clone>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    status_common::<M, _>(c, "fmi2GetIntegerStatus", kind, value, |_, _| None)
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_boolean_status<M: Model + Clone>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    status_common::<M, _>(c, "fmi2GetBooleanStatus", kind, value, |_, k| {
+        (k == fmi2Terminated).then_some(fmi2False)
+    })
+}
+
+/// # Safety
+/// FMI 2.0 contract.
+pub unsafe fn get_string_status<M: Model + Clone>(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
+    status_common::<M, _>(c, "fmi2GetStringStatus", kind, value, |_, _| None)
+}
+
+/// Export the 34 FMI 2.0 Co-Simulation entry points for `$model` from the invoking cdylib.
+#[macro_export]
+macro_rules! export_fmi2_cs {
+    ($model:ty) => {
+        mod fmi2_entry_points {
+            #![allow(non_snake_case, clippy::missing_safety_doc)]
+            use super::*;
+            use $crate::ffi as f;
+            use $crate::types::*;
+            type M = $model;
+
+            #[no_mangle]
+            pub extern "C" fn fmi2GetTypesPlatform() -> *const fmi2Char {
+                f::get_types_platform()
+            }
+            #[no_mangle]
+            pub extern "C" fn fmi2GetVersion() -> *const fmi2Char {
+                f::get_version()
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetDebugLogging(
+                c: fmi2Component,
+                loggingOn: fmi2Boolean,
+                nCategories: usize,
+                categories: *const fmi2String,
+            ) -> fmi2Status {
+                f::set_debug_logging::<M>(c, loggingOn, nCategories, categories)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instanceName: fmi2String,
+                fmuType: fmi2Type,
+                fmuGUID: fmi2String,
+                fmuResourceLocation: fmi2String,
+                functions: *const fmi2CallbackFunctions,
+                visible: fmi2Boolean,
+                loggingOn: fmi2Boolean,
+            ) -> fmi2Component {
+                f::instantiate::<M>(
+                    instanceName,
+                    fmuType,
+                    fmuGUID,
+                    fmuResourceLocation,
+                    functions,
+                    visible,
+                    loggingOn,
+                )
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+                f::free_instance::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetupExperiment(
+                c: fmi2Component,
+                toleranceDefined: fmi2Boolean,
+                tolerance: fmi2Real,
+                startTime: fmi2Real,
+                stopTimeDefined: fmi2Boolean,
+                stopTime: fmi2Real,
+            ) -> fmi2Status {
+                f::setup_experiment::<M>(
+                    c,
+                    toleranceDefined,
+                    tolerance,
+                    startTime,
+                    stopTimeDefined,
+                    stopTime,
+                )
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+                f::enter_initialization_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+                f::exit_initialization_mode::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+                f::terminate::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+                f::reset::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_real::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                f::get_integer::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                f::get_boolean::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                f::get_string::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetReal(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Real,
+            ) -> fmi2Status {
+                f::set_real::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetInteger(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Integer,
+            ) -> fmi2Status {
+                f::set_integer::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetBoolean(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2Boolean,
+            ) -> fmi2Status {
+                f::set_boolean::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetString(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: *const fmi2String,
+            ) -> fmi2Status {
+                f::set_string::<M>(c, vr, nvr, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetFMUstate(
+                c: fmi2Component,
+                FMUstate: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                f::get_fmu_state::<M>(c, FMUstate)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetFMUstate(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+            ) -> fmi2Status {
+                f::set_fmu_state::<M>(c, FMUstate)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2FreeFMUstate(
+                c: fmi2Component,
+                FMUstate: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                f::free_fmu_state::<M>(c, FMUstate)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+                size: *mut usize,
+            ) -> fmi2Status {
+                f::serialized_fmu_state_size::<M>(c, FMUstate, size)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SerializeFMUstate(
+                c: fmi2Component,
+                FMUstate: fmi2FMUstate,
+                serializedState: *mut fmi2Byte,
+                size: usize,
+            ) -> fmi2Status {
+                f::serialize_fmu_state::<M>(c, FMUstate, serializedState, size)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+                c: fmi2Component,
+                serializedState: *const fmi2Byte,
+                size: usize,
+                FMUstate: *mut fmi2FMUstate,
+            ) -> fmi2Status {
+                f::deserialize_fmu_state::<M>(c, serializedState, size, FMUstate)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+                c: fmi2Component,
+                _vUnknown_ref: *const fmi2ValueReference,
+                _nUnknown: usize,
+                _vKnown_ref: *const fmi2ValueReference,
+                _nKnown: usize,
+                _dvKnown: *const fmi2Real,
+                _dvUnknown: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_directional_derivative::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _nvr: usize,
+                _order: *const fmi2Integer,
+                _value: *const fmi2Real,
+            ) -> fmi2Status {
+                f::set_real_input_derivatives::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+                c: fmi2Component,
+                _vr: *const fmi2ValueReference,
+                _nvr: usize,
+                _order: *const fmi2Integer,
+                _value: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_real_output_derivatives::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2DoStep(
+                c: fmi2Component,
+                currentCommunicationPoint: fmi2Real,
+                communicationStepSize: fmi2Real,
+                noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
+            ) -> fmi2Status {
+                f::do_step::<M>(
+                    c,
+                    currentCommunicationPoint,
+                    communicationStepSize,
+                    noSetFMUStatePriorToCurrentPoint,
+                )
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+                f::cancel_step::<M>(c)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Status,
+            ) -> fmi2Status {
+                f::get_status::<M>(c, s, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetRealStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Real,
+            ) -> fmi2Status {
+                f::get_real_status::<M>(c, s, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetIntegerStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Integer,
+            ) -> fmi2Status {
+                f::get_integer_status::<M>(c, s, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetBooleanStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                f::get_boolean_status::<M>(c, s, value)
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetStringStatus(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: *mut fmi2String,
+            ) -> fmi2Status {
+                f::get_string_status::<M>(c, s, value)
+            }
+        }
+        pub use fmi2_entry_points::*;
+    };
+}

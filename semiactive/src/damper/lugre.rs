@@ -1,0 +1,88 @@
+//! The modified LuGre model of the paper, section III.A:
+//!
+//! ```text
+//! f  = s0a z + s0b z v + s1 z' + s2a x' + s2b x' v        (5)
+//! z' = x' - (s0a / Fc) |x'| z                             (6)
+//! ```
+
+use crate::params::{positive, InvalidParameter};
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LuGreParams {
+    /// Stiffness of z at 0 V [N/m].
+    pub sigma0a: f64,
+    /// Voltage-dependent stiffness of z [N/(m V)].
+    pub sigma0b: f64,
+    /// Damping of z' [N s/m].
+    pub sigma1: f64,
+    /// Viscous damping at 0 V [N s/m].
+    pub sigma2a: f64,
+    /// Voltage-dependent viscous damping [N s/(m V)].
+    pub sigma2b: f64,
+    /// Coulomb friction force at 0 V [N].
+    pub fc: f64,
+}
+
+impl LuGreParams {
+    /// Table I, "converged values": the paper's identified small damper (Lord RD-1097-01).
+    pub const TABLE_I_CONVERGED: LuGreParams = LuGreParams {
+        sigma0a: 3.11e4,
+        sigma0b: 5.20e4,
+        sigma1: 36.2,
+        sigma2a: 71.2,
+        sigma2b: 28.2,
+        fc: 7.25,
+    };
+
+    /// Table I, "initial values", with sigma1 = 36.2 as the known value (SPEC erratum 6).
+    pub const TABLE_I_INITIAL: LuGreParams = LuGreParams {
+        sigma0a: 3.20e4,
+        sigma0b: 5.26e4,
+        sigma1: 36.2,
+        sigma2a: 10.2,
+        sigma2b: 5.95,
+        fc: 7.20,
+    };
+
+    /// The largest voltage of the paper's Fig. 5 [V].
+    pub const V_MAX: f64 = 1.25;
+
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        positive("sigma0a", self.sigma0a)?;
+        positive("sigma0b", self.sigma0b)?;
+        positive("sigma1", self.sigma1)?;
+        positive("sigma2a", self.sigma2a)?;
+        positive("sigma2b", self.sigma2b)?;
+        positive("Fc", self.fc)
+    }
+
+    /// a0 = s0a / Fc, the inverse of the bound of the invariant set of z [1/m].
+    pub fn a0(&self) -> f64 {
+        self.sigma0a / self.fc
+    }
+
+    /// Eq. (6).
+    #[inline]
+    pub fn z_rate(&self, xd: f64, z: f64) -> f64 {
+        xd - self.sigma0a / self.fc * xd.abs() * z
+    }
+
+    /// Eq. (5), given z' from eq. (6).
+    #[inline]
+    pub fn force_with_rate(&self, z: f64, zd: f64, xd: f64, v: f64) -> f64 {
+        (self.sigma0a + self.sigma0b * v) * z
+            + self.sigma1 * zd
+            + (self.sigma2a + self.sigma2b * v) * xd
+    }
+
+    /// Eq. (5).
+    pub fn force(&self, z: f64, xd: f64, v: f64) -> f64 {
+        self.force_with_rate(z, self.z_rate(xd, z), xd, v)
+    }
+
+    /// Eq. (8): the force in steady sliding, where z has saturated at sgn(x') Fc / s0a.
+    pub fn steady_sliding_force(&self, xd: f64, v: f64) -> f64 {
+        xd.signum() * self.fc * (1.0 + self.sigma0b / self.sigma0a * v)
+            + (self.sigma2a + self.sigma2b * v) * xd
+    }
+}

@@ -1,0 +1,79 @@
+//! MR damper models between the ground and floor 1 (SPEC section 1).
+//!
+//! The force f is positive when it resists a positive floor-1 velocity. Each model has at most
+//! [`MAX_DAMPER_STATES`] internal states; the voltage it sees is already clipped to [0, vMax].
+
+pub mod bouc_wen;
+pub mod lugre;
+
+pub use bouc_wen::BoucWenParams;
+pub use lugre::LuGreParams;
+
+use crate::params::InvalidParameter;
+
+pub const MAX_DAMPER_STATES: usize = 3;
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Damper {
+    /// No damper: f = 0.
+    None,
+    /// Modified LuGre model, paper eqs. (5)-(6); state [z].
+    LuGre(LuGreParams),
+    /// Spencer et al. (1997) phenomenological Bouc-Wen model; state [y, z, u].
+    BoucWen(BoucWenParams),
+}
+
+impl Damper {
+    pub fn state_len(&self) -> usize {
+        match self {
+            Damper::None => 0,
+            Damper::LuGre(_) => 1,
+            Damper::BoucWen(_) => 3,
+        }
+    }
+
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        match self {
+            Damper::None => Ok(()),
+            Damper::LuGre(p) => p.validate(),
+            Damper::BoucWen(p) => p.validate(),
+        }
+    }
+
+    /// Force and state rates at piston displacement `x`, velocity `xd`, internal state `s` and
+    /// (clipped) voltage `v`. Writes `state_len()` rates into `ds`.
+    #[inline]
+    pub fn evaluate(&self, x: f64, xd: f64, s: &[f64], v: f64, ds: &mut [f64]) -> f64 {
+        match self {
+            Damper::None => 0.0,
+            Damper::LuGre(p) => {
+                let zd = p.z_rate(xd, s[0]);
+                ds[0] = zd;
+                p.force_with_rate(s[0], zd, xd, v)
+            }
+            Damper::BoucWen(p) => {
+                let r = p.rates(x, xd, [s[0], s[1], s[2]], v);
+                ds[..3].copy_from_slice(&r.state_rates);
+                r.force
+            }
+        }
+    }
+
+    /// The internal variable reported as the output `z` (LuGre z, Bouc-Wen z; 0 for none).
+    pub fn internal_variable(&self, s: &[f64]) -> f64 {
+        match self {
+            Damper::None => 0.0,
+            Damper::LuGre(_) => s[0],
+            Damper::BoucWen(_) => s[1],
+        }
+    }
+
+    /// A typical magnitude of each internal state, for the integrator's error scaling.
+    pub fn state_scales(&self) -> [f64; MAX_DAMPER_STATES] {
+        match self {
+            Damper::None => [1.0; 3],
+            Damper::LuGre(p) => [p.fc / p.sigma0a, 1.0, 1.0],
+            Damper::BoucWen(p) => [1e-2, (p.a / (p.gamma + p.beta)).powf(1.0 / p.n), 1.0],
+        }
+    }
+}

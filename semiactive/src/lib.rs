@@ -1,0 +1,19 @@
+//! Physics and control of semi-active seismic isolation with a magnetorheological (MR) damper,
+//! after Sakai, Terasawa and Sano, "Integration of bilinear H-infinity control and adaptive
+//! inverse control for semi-active vibration isolation of structures" (the paper), with the
+//! corrections of the project's SPEC.md. Plain Rust: no FFI, usable as a library.
+//!
+//! Modules follow the paper's sections:
+//! - [`structure`]: the N-story base-isolated shear building (section II, eq. 1)
+//! - [`damper`]: modified LuGre (section III.A, eqs. 5-8) and Spencer's Bouc-Wen model
+//! - [`plant`]: building + damper as one ODE, integrated by [`integrator`]
+//! - [`excitation`]: ground motions
+
+pub mod damper;
+pub mod excitation;
+pub mod integrator;
+pub mod params;
+pub mod plant;
+pub mod structure;
+
+pub use params::InvalidParameter;
