@@ -13,6 +13,8 @@ pub mod ffi;
 pub mod instance;
 pub mod logger;
 pub mod state;
+#[cfg(feature = "testing")]
+pub mod testing;
 pub mod types;
 pub mod variables;
 
