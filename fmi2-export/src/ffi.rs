@@ -398,9 +398,7 @@ macro_rules! setter {
                     Err(s) => return s,
                 };
                 let conv: fn($ty) -> f64 = $conv;
-                // A Vec is fine here: setting values is not on the allocation-free path (doStep is).
-                let vals: Vec<f64> = vals.iter().map(|&v| conv(v)).collect();
-                inst.set($cname, $group, vrs, &vals)
+                inst.set($cname, $group, vrs, |i| conv(vals[i]))
             })
         }
     };
@@ -459,12 +457,7 @@ pub unsafe fn set_string<M: Model + Clone>(
         if slice(&inst.log, "fmi2SetString", "value", value, n).is_err() {
             return fmi2Error;
         }
-        inst.set(
-            "fmi2SetString",
-            TypeGroup::String,
-            vrs,
-            &vec![0.0; vrs.len()],
-        )
+        inst.set("fmi2SetString", TypeGroup::String, vrs, |_| 0.0)
     })
 }
 

@@ -336,13 +336,14 @@ impl<M: Model + Clone> Instance<M> {
         function: &str,
         group: TypeGroup,
         vrs: &[fmi2ValueReference],
-        values: &[f64],
+        value: impl Fn(usize) -> f64,
     ) -> fmi2Status {
         if let Err(s) = self.check_state(function, allowed::SET) {
             return s;
         }
         let mut inputs_changed = false;
-        for (&vr, &value) in vrs.iter().zip(values) {
+        for (i, &vr) in vrs.iter().enumerate() {
+            let value = value(i);
             let var = match self.typed_variable(function, vr, group) {
                 Ok(v) => v,
                 Err(s) => return s,
@@ -367,8 +368,8 @@ impl<M: Model + Clone> Instance<M> {
             }
             inputs_changed |= var.causality == Causality::Input;
         }
-        for (&vr, &value) in vrs.iter().zip(values) {
-            self.values[vr as usize] = value;
+        for (i, &vr) in vrs.iter().enumerate() {
+            self.values[vr as usize] = value(i);
         }
         self.outputs_stale |= inputs_changed;
         fmi2OK

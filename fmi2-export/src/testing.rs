@@ -7,6 +7,9 @@
 use crate::types::*;
 use std::sync::{Mutex, Once};
 
+/// The official FMI 2.0 types (bindgen output of the standard's headers).
+pub use fmi_sys::fmi2 as sys;
+
 #[derive(Clone, Debug)]
 pub struct Message {
     pub instance: String,
@@ -88,4 +91,76 @@ pub fn last_error(instance: &str) -> Option<String> {
         .rev()
         .find(|m| m.level == log::Level::Error)
         .map(|m| m.text)
+}
+
+/// Compile-time check that the `fmi2*` entry points in scope have exactly the types of the
+/// official FMI 2.0 headers, as bindgen-translated by fmi-sys: a wrong argument type fails to
+/// build. Invoke inside a test function of a crate that ran `export_fmi2_cs!` (or imports its
+/// entry points).
+#[macro_export]
+macro_rules! check_official_signatures {
+    () => {{
+        use $crate::testing::sys;
+        use $crate::types::fmi2CallbackFunctions;
+        let _: sys::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+        let _: sys::fmi2GetVersionTYPE = Some(fmi2GetVersion);
+        let _: sys::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+        // fmi2Instantiate takes our fmi2CallbackFunctions, a distinct Rust type: check every other
+        // argument against the official types, and the struct field by field and by layout.
+        let _: unsafe extern "C" fn(
+            sys::fmi2String,
+            sys::fmi2Type,
+            sys::fmi2String,
+            sys::fmi2String,
+            *const fmi2CallbackFunctions,
+            sys::fmi2Boolean,
+            sys::fmi2Boolean,
+        ) -> sys::fmi2Component = fmi2Instantiate;
+        let ours = $crate::testing::callbacks();
+        let _official = sys::fmi2CallbackFunctions {
+            logger: ours.logger,
+            allocateMemory: ours.allocateMemory,
+            freeMemory: ours.freeMemory,
+            stepFinished: ours.stepFinished,
+            componentEnvironment: ours.componentEnvironment,
+        };
+        const _: () = assert!(
+            std::mem::size_of::<fmi2CallbackFunctions>()
+                == std::mem::size_of::<sys::fmi2CallbackFunctions>()
+        );
+        const _: () = assert!(
+            std::mem::align_of::<fmi2CallbackFunctions>()
+                == std::mem::align_of::<sys::fmi2CallbackFunctions>()
+        );
+        let _: sys::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+        let _: sys::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+        let _: sys::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+        let _: sys::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+        let _: sys::fmi2TerminateTYPE = Some(fmi2Terminate);
+        let _: sys::fmi2ResetTYPE = Some(fmi2Reset);
+        let _: sys::fmi2GetRealTYPE = Some(fmi2GetReal);
+        let _: sys::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+        let _: sys::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+        let _: sys::fmi2GetStringTYPE = Some(fmi2GetString);
+        let _: sys::fmi2SetRealTYPE = Some(fmi2SetReal);
+        let _: sys::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+        let _: sys::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+        let _: sys::fmi2SetStringTYPE = Some(fmi2SetString);
+        let _: sys::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+        let _: sys::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+        let _: sys::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+        let _: sys::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+        let _: sys::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+        let _: sys::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+        let _: sys::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+        let _: sys::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+        let _: sys::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+        let _: sys::fmi2DoStepTYPE = Some(fmi2DoStep);
+        let _: sys::fmi2CancelStepTYPE = Some(fmi2CancelStep);
+        let _: sys::fmi2GetStatusTYPE = Some(fmi2GetStatus);
+        let _: sys::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+        let _: sys::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+        let _: sys::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+        let _: sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+    }};
 }

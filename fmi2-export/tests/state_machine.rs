@@ -120,71 +120,10 @@ impl Model for Dummy {
 
 export_fmi2_cs!(Dummy);
 
-/// Compile-time check: every entry point has the type of the official FMI 2.0 headers (as
-/// bindgen-translated by fmi-sys). A wrong argument type fails to build.
+/// Compile-time check: every entry point has the type of the official FMI 2.0 headers.
 #[test]
 fn entry_points_have_the_official_signatures() {
-    use fmi_sys::fmi2 as sys;
-    let _: sys::fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
-    let _: sys::fmi2GetVersionTYPE = Some(fmi2GetVersion);
-    let _: sys::fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
-    // fmi2Instantiate takes our fmi2CallbackFunctions, a distinct Rust type with the same layout:
-    // check every other argument against the official types, and the struct field by field.
-    let _: unsafe extern "C" fn(
-        sys::fmi2String,
-        sys::fmi2Type,
-        sys::fmi2String,
-        sys::fmi2String,
-        *const fmi2CallbackFunctions,
-        sys::fmi2Boolean,
-        sys::fmi2Boolean,
-    ) -> sys::fmi2Component = fmi2Instantiate;
-    let ours = callbacks();
-    let _official = sys::fmi2CallbackFunctions {
-        logger: ours.logger,
-        allocateMemory: ours.allocateMemory,
-        freeMemory: ours.freeMemory,
-        stepFinished: ours.stepFinished,
-        componentEnvironment: ours.componentEnvironment,
-    };
-    const _: () = assert!(
-        std::mem::size_of::<fmi2CallbackFunctions>()
-            == std::mem::size_of::<sys::fmi2CallbackFunctions>()
-    );
-    const _: () = assert!(
-        std::mem::align_of::<fmi2CallbackFunctions>()
-            == std::mem::align_of::<sys::fmi2CallbackFunctions>()
-    );
-    let _: sys::fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
-    let _: sys::fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
-    let _: sys::fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
-    let _: sys::fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
-    let _: sys::fmi2TerminateTYPE = Some(fmi2Terminate);
-    let _: sys::fmi2ResetTYPE = Some(fmi2Reset);
-    let _: sys::fmi2GetRealTYPE = Some(fmi2GetReal);
-    let _: sys::fmi2GetIntegerTYPE = Some(fmi2GetInteger);
-    let _: sys::fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
-    let _: sys::fmi2GetStringTYPE = Some(fmi2GetString);
-    let _: sys::fmi2SetRealTYPE = Some(fmi2SetReal);
-    let _: sys::fmi2SetIntegerTYPE = Some(fmi2SetInteger);
-    let _: sys::fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
-    let _: sys::fmi2SetStringTYPE = Some(fmi2SetString);
-    let _: sys::fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
-    let _: sys::fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
-    let _: sys::fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
-    let _: sys::fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
-    let _: sys::fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
-    let _: sys::fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
-    let _: sys::fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
-    let _: sys::fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
-    let _: sys::fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
-    let _: sys::fmi2DoStepTYPE = Some(fmi2DoStep);
-    let _: sys::fmi2CancelStepTYPE = Some(fmi2CancelStep);
-    let _: sys::fmi2GetStatusTYPE = Some(fmi2GetStatus);
-    let _: sys::fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
-    let _: sys::fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
-    let _: sys::fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
-    let _: sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
+    fmi2_export::check_official_signatures!();
 }
 
 struct Inst {

@@ -8,10 +8,17 @@
 //! - [`damper`]: modified LuGre (section III.A, eqs. 5-8) and Spencer's Bouc-Wen model
 //! - [`plant`]: building + damper as one ODE, integrated by [`integrator`]
 //! - [`excitation`]: ground motions
+//! - [`hinf`]: generalized plant, gamma_min, Riccati solution and the bilinear H-infinity and
+//!   LQR force laws (section IV.A)
+//! - [`identification`]: adaptive identification of the LuGre damper with observer (III.B)
+//! - [`inverse`]: adaptive/fixed inverse, clipped on-off and constant voltage laws (IV.B)
 
 pub mod damper;
 pub mod excitation;
+pub mod hinf;
+pub mod identification;
 pub mod integrator;
+pub mod inverse;
 pub mod params;
 pub mod plant;
 pub mod structure;

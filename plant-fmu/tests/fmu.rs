@@ -1,0 +1,250 @@
+//! IsolatedStructure through its C entry points: signatures, parameter checks, bad inputs,
+//! FMU state, other structures, threads.
+
+mod common;
+use common::*;
+use fmi2_export::types::*;
+use isolated_structure::*;
+use semiactive::structure::StructureFile;
+use std::ptr::null_mut;
+
+#[test]
+fn entry_points_have_the_official_signatures() {
+    fmi2_export::check_official_signatures!();
+}
+
+#[test]
+fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
+    // Refused when set: outside the declared min/max.
+    let p = instantiate("bad-params-set");
+    assert_eq!(p.set("c[1]", -0.1), fmi2Error);
+    assert!(
+        p.last_error()
+            .contains("parameter \"c[1]\" = -0.1 is outside its allowed range [0, inf]"),
+        "{}",
+        p.last_error()
+    );
+    assert_eq!(p.set("vMax", -1.0), fmi2Error);
+    assert!(
+        p.last_error().contains("\"vMax\" = -1"),
+        "{}",
+        p.last_error()
+    );
+    assert_eq!(p.set_int("damperModel", 7), fmi2Error);
+    assert!(
+        p.last_error()
+            .contains("\"damperModel\" = 7 is outside its allowed range [0, 2]"),
+        "{}",
+        p.last_error()
+    );
+    assert_eq!(p.set("m[2]", f64::NAN), fmi2Error);
+    assert!(p.last_error().contains("not a finite number"));
+    // Refused at initialization: allowed by min = 0 but the model needs > 0.
+    for (name, value, needle) in [
+        (
+            "m[1]",
+            0.0,
+            "parameter \"m[1]\" = 0 is outside its allowed range (0, inf)",
+        ),
+        (
+            "k[2]",
+            0.0,
+            "parameter \"k[2]\" = 0 is outside its allowed range (0, inf)",
+        ),
+        (
+            "Fc",
+            0.0,
+            "parameter \"Fc\" = 0 is outside its allowed range (0, inf)",
+        ),
+    ] {
+        let p = instantiate(&format!("bad-init-{name}"));
+        assert_eq!(p.set(name, value), fmi2OK);
+        assert_eq!(p.enter_init(), fmi2OK);
+        assert_eq!(p.exit_init(), fmi2Error);
+        assert!(p.last_error().contains(needle), "{}", p.last_error());
+        // The mistake can be corrected in initialization mode.
+        assert_eq!(p.set(name, 1.0), fmi2OK);
+        assert_eq!(p.exit_init(), fmi2OK, "{}", p.last_error());
+    }
+}
+
+#[test]
+fn structures_with_n_out_of_range_are_refused_at_instantiation() {
+    let dir = std::env::temp_dir().join(format!("plant-bad-structure-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (n, needle) in [(0, "N (number of stories)"), (51, "[1, 50]")] {
+        let arr = vec!["1.0"; n].join(", ");
+        std::fs::write(
+            dir.join(STRUCTURE_RESOURCE),
+            format!("name = \"bad\"\nm = [{arr}]\nk = [{arr}]\nc = [{arr}]\n"),
+        )
+        .unwrap();
+        let name = format!("bad-n-{n}");
+        assert!(try_instantiate(&name, Some(&dir), "{x}").is_none());
+        let e = fmi2_export::testing::last_error(&name).unwrap();
+        assert!(e.contains(needle), "{e}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn nan_and_infinite_inputs_are_refused_and_outputs_stay_finite() {
+    let p = instantiate("nan-input");
+    p.init();
+    run(&p, 0, 100);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for input in ["ag", "v", "f_act"] {
+            assert_eq!(p.set(input, bad), fmi2Error);
+            assert!(
+                p.last_error().contains("not a finite number"),
+                "{}",
+                p.last_error()
+            );
+        }
+    }
+    let after = run(&p, 100, 10);
+    assert!(after.iter().flatten().all(|v| v.is_finite()));
+}
+
+#[test]
+fn a_restored_state_repeats_the_run_bit_for_bit() {
+    let p = instantiate("restore");
+    p.init();
+    run(&p, 0, 500);
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(p.c, &mut s) }, fmi2OK);
+    let first = run(&p, 500, 700);
+    assert_eq!(unsafe { fmi2SetFMUstate(p.c, s) }, fmi2OK);
+    let again = run(&p, 500, 700);
+    assert!(first
+        .iter()
+        .flatten()
+        .zip(again.iter().flatten())
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
+
+    // Serialized, then loaded into a fresh instance that was never initialized.
+    let mut size = 0;
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(p.c, s, &mut size) },
+        fmi2OK
+    );
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(p.c, s, bytes.as_mut_ptr(), size) },
+        fmi2OK
+    );
+    let q = instantiate("restore-fresh");
+    let mut s2: fmi2FMUstate = null_mut();
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(q.c, bytes.as_ptr(), size, &mut s2) },
+        fmi2OK,
+        "{}",
+        q.last_error()
+    );
+    assert_eq!(
+        unsafe { fmi2SetFMUstate(q.c, s2) },
+        fmi2OK,
+        "{}",
+        q.last_error()
+    );
+    let third = run(&q, 500, 700);
+    assert!(first
+        .iter()
+        .flatten()
+        .zip(third.iter().flatten())
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
+
+    // Another structure's state is refused.
+    let ten = StructureFile::parse(
+        &std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../structures/ten_story_lab.toml"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let dir = std::env::temp_dir().join(format!("plant-ten-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join(STRUCTURE_RESOURCE),
+        std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../structures/ten_story_lab.toml"
+        ))
+        .unwrap(),
+    )
+    .unwrap();
+    let t =
+        try_instantiate("restore-ten", Some(&dir), &guid_for(&ten)).expect("ten-story instance");
+    let mut s3: fmi2FMUstate = null_mut();
+    assert_eq!(
+        unsafe { fmi2DeSerializeFMUstate(t.c, bytes.as_ptr(), size, &mut s3) },
+        fmi2Error
+    );
+    assert!(t.last_error().contains("GUID"), "{}", t.last_error());
+    unsafe {
+        fmi2FreeFMUstate(p.c, &mut s);
+        fmi2FreeFMUstate(q.c, &mut s2);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_ten_story_structure_builds_a_ten_story_plant() {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../structures/ten_story_lab.toml"
+    ))
+    .unwrap();
+    let ten = StructureFile::parse(&text).unwrap();
+    let dir = std::env::temp_dir().join(format!("plant-ten-story-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join(STRUCTURE_RESOURCE), &text).unwrap();
+    let p = try_instantiate("ten-story", Some(&dir), &guid_for(&ten)).expect("instantiate");
+    // The default structure's GUID does not fit these resources.
+    assert!(try_instantiate(
+        "ten-story-wrong-guid",
+        Some(&dir),
+        &guid_for(&StructureFile::four_story_lab())
+    )
+    .is_none());
+    p.init();
+    let out = run(&p, 0, 2000);
+    assert!(out.iter().flatten().all(|v| v.is_finite()));
+    assert!(p.get("x[10]").abs() > 1e-6, "top floor moves");
+    assert_eq!(p.get("m[10]"), 1.2);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn locked_isolation_and_no_damper_through_the_interface() {
+    let p = instantiate("locked");
+    assert_eq!(p.set_bool("isolationLocked", true), fmi2OK);
+    p.init();
+    run(&p, 0, 1000);
+    assert_eq!(p.get("x[1]"), 0.0);
+    assert!(p.get("x[4]").abs() > 0.0);
+    let q = instantiate("none");
+    assert_eq!(q.set_int("damperModel", 0), fmi2OK);
+    q.init();
+    for o in run(&q, 0, 1000) {
+        let _ = o;
+        assert_eq!(q.get("f"), 0.0);
+    }
+}
+
+#[test]
+fn eight_instances_in_eight_threads_match_sequential_runs() {
+    let go = |name: String, damper: i32| {
+        let p = instantiate(&name);
+        assert_eq!(p.set_int("damperModel", damper), fmi2OK);
+        p.init();
+        run(&p, 0, 1000)
+    };
+    let seq: Vec<_> = (0..8).map(|i| go(format!("seq-{i}"), i % 3)).collect();
+    let handles: Vec<_> = (0..8)
+        .map(|i| std::thread::spawn(move || go(format!("par-{i}"), i % 3)))
+        .collect();
+    let par: Vec<_> = handles.into_iter().map(|h| h.join().unwrap()).collect();
+    assert_eq!(seq, par);
+}
