@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Every test of the project (what CI runs through .ci/run):
+#   1. system packages and the project's Python environment (.venv, pinned requirements.txt)
+#   2. pack the FMUs (target/fmu/*.fmu)
+#   3. cargo test for the workspace: physics, export layer through the C API, packed FMUs
+#      loaded by the `fmi` crate and compared bit for bit, committed model descriptions current
+#   4. pytest: fmpy validate + fmutool -check on every FMU, fmpy simulate, the FMUs against an
+#      independent SciPy reference
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+bash scripts/setup-system.sh
+bash scripts/python-env.sh
+PY=.venv/bin/python
+
+echo "== pack the FMUs"
+cargo run --release --quiet -p packer
+
+echo "== cargo test"
+cargo test --workspace --quiet 2>&1 | tee target/cargo-test.log | grep -vE '^(running 0 tests|test result: ok\. 0 passed.*)$' | grep -v '^$'
+rust_passed=$(grep -oE 'test result: ok\. [0-9]+ passed' target/cargo-test.log | awk '{s+=$4} END {print s+0}')
+echo "cargo test: $rust_passed passed"
+
+echo "== pytest"
+"$PY" -m pytest -q tests/python
