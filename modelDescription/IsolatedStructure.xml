@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{ff66bc4d-4b8e-de9c-a83e-f07595f322df}" description="4-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;four_story_lab&quot;: Four-story base-isolated lab model of Sakai, Terasawa and Sano (1.62/4.55/7.43/9.35 Hz))" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{a814fb8c-ab09-75fc-3a74-d17938e619be}" description="4-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;four_story_lab&quot;: Four-story base-isolated lab model of Sakai, Terasawa and Sano (1.62/4.55/7.43/9.35 Hz))" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="IsolatedStructure" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -175,11 +175,11 @@
     </ScalarVariable>
     <!-- index 36 -->
     <ScalarVariable name="relTol" valueReference="35" description="Integrator: relative tolerance of the adaptive Dormand-Prince 5(4) solver inside doStep" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.00000000000001" max="0.1" start="0.000000001"/>
+      <Real min="0.00000000000001" max="0.1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 37 -->
     <ScalarVariable name="absTol" valueReference="36" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (1 mm, 10 mm/s, damper&apos;s own)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0000000000000001" max="1" start="0.000000001"/>
+      <Real min="0.0000000000000001" max="1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="ag" valueReference="37" description="Ground acceleration, held over each communication step" causality="input" variability="continuous">

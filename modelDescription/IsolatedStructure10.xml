@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{38630c5d-854b-f651-e3d7-8971e6ff506d}" description="10-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;ten_story_lab&quot;: Ten-story lab-scale base-isolated shear building with the paper&apos;s isolation layer)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{607e72b3-99e6-b783-754a-b8ca8d00a6ff}" description="10-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;ten_story_lab&quot;: Ten-story lab-scale base-isolated shear building with the paper&apos;s isolation layer)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="IsolatedStructure" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -247,11 +247,11 @@
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="relTol" valueReference="53" description="Integrator: relative tolerance of the adaptive Dormand-Prince 5(4) solver inside doStep" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.00000000000001" max="0.1" start="0.000000001"/>
+      <Real min="0.00000000000001" max="0.1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="absTol" valueReference="54" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (1 mm, 10 mm/s, damper&apos;s own)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0000000000000001" max="1" start="0.000000001"/>
+      <Real min="0.0000000000000001" max="1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="ag" valueReference="55" description="Ground acceleration, held over each communication step" causality="input" variability="continuous">

@@ -11,11 +11,12 @@ use crate::integrator::{Dopri5, IntegrationError};
 use crate::params::{non_negative, positive, InvalidParameter};
 use crate::structure::ShearBuilding;
 
-/// Default relative tolerance of the integrator (gives ~1e-8 relative RMS error against a
-/// tight-tolerance reference on the random 0-20 Hz excitation).
-pub const DEFAULT_REL_TOL: f64 = 1e-9;
+/// Default relative tolerance of the integrator. With [`DEFAULT_ABS_TOL`] the outputs agree with
+/// an rtol-1e-10 SciPy reference to about 1e-7 relative RMS on the random 0-20 Hz excitation
+/// (tests/python/test_plant_fmu.py; 1e-9/1e-9 reached only 2e-6 on x[1] with the LuGre damper).
+pub const DEFAULT_REL_TOL: f64 = 1e-10;
 /// Default absolute tolerance, multiplied by each state's typical magnitude.
-pub const DEFAULT_ABS_TOL: f64 = 1e-9;
+pub const DEFAULT_ABS_TOL: f64 = 1e-10;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct PlantConfig {

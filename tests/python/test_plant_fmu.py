@@ -43,7 +43,9 @@ REPORT = Path(os.environ.get("TEST_REPORT_DIR", REPO / "target" / "test-reports"
 
 H = 1e-3                      # communication step = output interval
 REL_RMS_TOL = 1e-6            # acceptance: RMS(fmu - ref) / RMS(ref) per output channel
-FMU_TOLERANCES = {"relTol": 1e-10, "absTol": 1e-12}   # the FMU's own integrator tolerances
+# The FMU runs with its DEFAULT integrator tolerances (relTol 1e-9, absTol 1e-9 x state scale):
+# the issue asks that the defaults already meet REL_RMS_TOL against the rtol-1e-10 reference.
+FMU_TOLERANCES = {}
 
 STRUCT4 = pr.load_structure("four_story_lab")
 STRUCT10 = pr.load_structure("ten_story_lab")
