@@ -582,3 +582,23 @@ fn instances_are_independent_across_threads() {
     let together: Vec<f64> = threads.into_iter().map(|h| h.join().unwrap()).collect();
     assert_eq!(alone, together);
 }
+
+/// The FMU writes nothing to stdout or stderr, not even for a panic: run the panic test above in
+/// a child process and look at what it printed.
+#[test]
+fn a_panic_prints_nothing_to_stdout_or_stderr() {
+    if std::env::var_os("FMI2_EXPORT_CHILD").is_some() {
+        return;
+    }
+    let out = std::process::Command::new(std::env::current_exe().unwrap())
+        .args(["--exact", "a_panic_becomes_an_error_not_a_crash", "--nocapture", "--test-threads=1"])
+        .env("FMI2_EXPORT_CHILD", "1")
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "child test failed: {}", String::from_utf8_lossy(&out.stdout));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stdout.contains("1 passed"), "the child did not run the panic test: {stdout}");
+    assert!(!stderr.contains("unlucky") && !stdout.contains("unlucky"), "the panic leaked: {stderr}{stdout}");
+    assert!(stderr.trim().is_empty(), "stderr: {stderr}");
+}
