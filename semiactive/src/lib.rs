@@ -12,7 +12,9 @@
 //!   LQR force laws (section IV.A)
 //! - [`identification`]: adaptive identification of the LuGre damper with observer (III.B)
 //! - [`inverse`]: adaptive/fixed inverse, clipped on-off and constant voltage laws (IV.B)
+//! - [`controller`]: force law + voltage law as one sampled-data controller (Fig. 2)
 
+pub mod controller;
 pub mod damper;
 pub mod excitation;
 pub mod hinf;

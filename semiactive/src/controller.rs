@@ -1,0 +1,307 @@
+//! The MR damper controller of the paper's Fig. 2 as one sampled-data system (SPEC sections 2
+//! and 4): a force law gives the desired force f_d, a voltage law turns it into the command v.
+//!
+//! At a sample t_k, [`MrDamperController::outputs`] computes everything from the inputs at t_k
+//! (x, x', f_meas, v_meas) and the internal state; [`MrDamperController::advance`] then moves the
+//! internal state (W1 filter, identifier, observers, last command) to t_k + h with the inputs
+//! held. Neither allocates.
+
+use crate::hinf::{
+    BilinearHinfLaw, HinfDesign, HinfError, HinfWeights, LqrDesign, LqrLaw, LqrWeights,
+    WeightFilter,
+};
+use crate::identification::{IdentifierConfig, NUM_PARAMS};
+use crate::inverse::{VoltageController, VoltageLaw, VoltageLawConfig, CONTROLLER_STATE_LEN};
+use crate::params::InvalidParameter;
+use crate::structure::ShearBuilding;
+use std::fmt;
+
+/// Which force law; the discriminants are the controller FMU's `forceLaw` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum ForceLaw {
+    /// f_d = 0.
+    None = 0,
+    /// Eq. (27) with (29)-(30): the paper.
+    #[default]
+    BilinearHinf = 1,
+    /// f_d = -K x_p (the linear law the paper argues against).
+    Lqr = 2,
+}
+
+impl ForceLaw {
+    pub fn from_index(i: i64) -> Result<Self, InvalidParameter> {
+        match i {
+            0 => Ok(ForceLaw::None),
+            1 => Ok(ForceLaw::BilinearHinf),
+            2 => Ok(ForceLaw::Lqr),
+            _ => Err(InvalidParameter {
+                name: "forceLaw".into(),
+                value: i as f64,
+                allowed: "{0, 1, 2} (none, bilinear H-infinity, LQR)".into(),
+            }),
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct ControllerConfig {
+    /// The design model (may differ from the real building).
+    pub design_model: ShearBuilding,
+    pub force_law: ForceLaw,
+    pub hinf: HinfWeights,
+    pub lqr: LqrWeights,
+    pub voltage: VoltageLawConfig,
+    pub identifier: IdentifierConfig,
+    /// Feed the identifier the measured voltage input instead of the controller's own command.
+    pub use_measured_voltage: bool,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        ControllerConfig {
+            design_model: ShearBuilding::four_story_lab(),
+            force_law: ForceLaw::BilinearHinf,
+            hinf: HinfWeights::default(),
+            lqr: LqrWeights::default(),
+            voltage: VoltageLawConfig::default(),
+            identifier: IdentifierConfig::default(),
+            use_measured_voltage: false,
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub enum ControllerError {
+    Parameter(InvalidParameter),
+    Design(HinfError),
+}
+
+impl fmt::Display for ControllerError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ControllerError::Parameter(p) => write!(f, "{p}"),
+            ControllerError::Design(e) => write!(f, "control design failed: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for ControllerError {}
+
+impl From<InvalidParameter> for ControllerError {
+    fn from(p: InvalidParameter) -> Self {
+        ControllerError::Parameter(p)
+    }
+}
+
+impl From<HinfError> for ControllerError {
+    fn from(e: HinfError) -> Self {
+        match e {
+            HinfError::Parameter(p) => ControllerError::Parameter(p),
+            e => ControllerError::Design(e),
+        }
+    }
+}
+
+/// The inputs at one sample.
+#[derive(Clone, Copy, Debug)]
+pub struct ControllerInputs<'a> {
+    pub x: &'a [f64],
+    pub xd: &'a [f64],
+    pub f_meas: f64,
+    pub v_meas: f64,
+}
+
+/// The outputs at one sample (SPEC section 3 names).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ControllerOutputs {
+    pub v: f64,
+    pub f_d: f64,
+    pub c_d: f64,
+    pub f_sa: f64,
+    pub f_hat: f64,
+    pub z_hat: f64,
+    pub eps: f64,
+    pub theta: [f64; NUM_PARAMS],
+    pub sigma0a_hat: f64,
+    pub sigma0b_hat: f64,
+    pub sigma2a_hat: f64,
+    pub sigma2b_hat: f64,
+    pub fc_hat: f64,
+}
+
+/// Results of the design, for the FMU's calculated parameters.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DesignSummary {
+    /// gamma_min of the H-infinity design (0 when the bilinear law is not selected).
+    pub gamma_min: f64,
+    /// The gamma the design used (0 when the bilinear law is not selected).
+    pub gamma_used: f64,
+    /// Normalized residual of the Riccati equation (0 when not designed).
+    pub riccati_residual: f64,
+}
+
+/// Length of [`MrDamperController::state`] beyond the filter states: voltage-law state + v_prev.
+const FIXED_STATE: usize = CONTROLLER_STATE_LEN + 1;
+
+#[derive(Clone, Debug)]
+pub struct MrDamperController {
+    config: ControllerConfig,
+    summary: DesignSummary,
+    hinf: Option<(BilinearHinfLaw, WeightFilter)>,
+    lqr: Option<LqrLaw>,
+    /// W1 filter state x_w.
+    x_w: Vec<f64>,
+    voltage: VoltageController,
+    /// The command of the last sample: the voltage that acted while the next f_meas built up.
+    v_prev: f64,
+}
+
+impl MrDamperController {
+    /// Validate the configuration and compute the design (gamma_min, P, or the LQR gain).
+    pub fn new(config: ControllerConfig) -> Result<Self, ControllerError> {
+        config.design_model.validate()?;
+        config.hinf.validate()?;
+        config.lqr.validate()?;
+        let voltage = VoltageController::new(config.voltage, config.identifier.clone())?;
+        let mut summary = DesignSummary::default();
+        let (mut hinf, mut lqr) = (None, None);
+        match config.force_law {
+            ForceLaw::None => {}
+            ForceLaw::BilinearHinf => {
+                let d = HinfDesign::new(&config.design_model, &config.hinf)?;
+                summary = DesignSummary {
+                    gamma_min: d.gamma_min,
+                    gamma_used: d.gamma,
+                    riccati_residual: d.riccati.residual_normalized,
+                };
+                hinf = Some((d.law(), d.weight_filter(1e-3)?));
+            }
+            ForceLaw::Lqr => {
+                let d = LqrDesign::new(&config.design_model, &config.lqr)?;
+                summary.riccati_residual = d.residual;
+                lqr = Some(d.law());
+            }
+        }
+        let filter_states = hinf.as_ref().map_or(0, |(_, f)| f.states());
+        Ok(MrDamperController {
+            config,
+            summary,
+            hinf,
+            lqr,
+            x_w: vec![0.0; filter_states],
+            voltage,
+            v_prev: 0.0,
+        })
+    }
+
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    pub fn summary(&self) -> DesignSummary {
+        self.summary
+    }
+
+    pub fn stories(&self) -> usize {
+        self.config.design_model.stories()
+    }
+
+    /// (c_d, f_d) at these inputs.
+    fn desired(&self, u: &ControllerInputs) -> (f64, f64) {
+        match (&self.hinf, &self.lqr) {
+            (Some((law, _)), _) => law.desired_damping_parts(u.x, u.xd, &self.x_w),
+            (_, Some(law)) => {
+                let f_d = law.desired_force_parts(u.x, u.xd);
+                let xd1 = u.xd[0];
+                // An equivalent damping for the record; 0 where x1' = 0.
+                (if xd1 != 0.0 { f_d / xd1 } else { 0.0 }, f_d)
+            }
+            _ => (0.0, 0.0),
+        }
+    }
+
+    fn v_acting(&self, u: &ControllerInputs) -> f64 {
+        if self.config.use_measured_voltage {
+            u.v_meas
+        } else {
+            self.v_prev
+        }
+    }
+
+    /// All outputs at a sample, from that sample's inputs.
+    pub fn outputs(&self, u: &ControllerInputs, out: &mut ControllerOutputs) {
+        let (c_d, f_d) = self.desired(u);
+        let xd1 = u.xd[0];
+        let v_act = self.v_acting(u);
+        let id = self.voltage.identifier();
+        out.c_d = c_d;
+        out.f_d = f_d;
+        out.f_sa = if f_d * xd1 >= 0.0 { f_d } else { 0.0 };
+        out.v = self.voltage.command(f_d, xd1, u.f_meas, v_act);
+        out.f_hat = id.predict(xd1, v_act, u.f_meas);
+        out.z_hat = id.z_hat_at(xd1, v_act, u.f_meas);
+        out.eps = out.f_hat - u.f_meas;
+        out.theta = id.theta();
+        let p = id.estimates();
+        out.sigma0a_hat = p.sigma0a;
+        out.sigma0b_hat = p.sigma0b;
+        out.sigma2a_hat = p.sigma2a;
+        out.sigma2b_hat = p.sigma2b;
+        out.fc_hat = p.fc;
+    }
+
+    /// Advance the internal state over `h` with the inputs held. `v_command` is the v output at
+    /// this sample (what the plant applies over the step).
+    pub fn advance(&mut self, u: &ControllerInputs, v_command: f64, h: f64) {
+        let v_act = self.v_acting(u);
+        if let Some((_, filter)) = self.hinf.as_mut() {
+            filter.set_step(h);
+            filter.step_parts(u.x, u.xd, &mut self.x_w);
+        }
+        self.voltage.update(u.xd[0], v_act, u.f_meas, h);
+        self.v_prev = v_command;
+    }
+
+    /// Back to the state after [`MrDamperController::new`].
+    pub fn reset(&mut self) {
+        self.x_w.iter_mut().for_each(|x| *x = 0.0);
+        self.voltage.reset();
+        self.v_prev = 0.0;
+    }
+
+    /// The internal state as a flat vector: [x_w, voltage-law state, v_prev].
+    pub fn state(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(&self.x_w);
+        out.extend_from_slice(&self.voltage.state());
+        out.push(self.v_prev);
+    }
+
+    pub fn state_len(&self) -> usize {
+        self.x_w.len() + FIXED_STATE
+    }
+
+    pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
+        if s.len() != self.state_len() {
+            return Err(format!(
+                "controller state has {} values, this controller needs {}",
+                s.len(),
+                self.state_len()
+            ));
+        }
+        if s.iter().any(|v| !v.is_finite()) {
+            return Err("controller state holds a NaN or infinite value".into());
+        }
+        let nw = self.x_w.len();
+        self.voltage
+            .set_state(&s[nw..nw + CONTROLLER_STATE_LEN])
+            .map_err(|e| e.to_string())?;
+        self.x_w.copy_from_slice(&s[..nw]);
+        self.v_prev = s[nw + CONTROLLER_STATE_LEN];
+        Ok(())
+    }
+
+    /// Which voltage law is in use.
+    pub fn voltage_law(&self) -> VoltageLaw {
+        self.config.voltage.law
+    }
+}
