@@ -1,4 +1,6 @@
-//! Placeholder for the FMU `MRDamperController` (SPEC sections 2-3): the bilinear H-infinity force
-//! law, the adaptive inverse voltage law and the baselines. Not packed yet; see the controller
-//! issue. It will follow plant-fmu: a variable table in `variables.rs` and a `Model` impl over
-//! the algorithms of the `semiactive` crate.
+//! The shared library of the FMU `MRDamperController`: the 34 FMI 2.0 Co-Simulation entry
+//! points for [`fmu_models::controller::MrDamperControllerFmu`], and nothing else.
+
+pub use fmu_models::controller::*;
+
+fmi2_export::export_fmi2_cs!(fmu_models::controller::MrDamperControllerFmu);

@@ -30,14 +30,30 @@ pub struct FmuSpec {
 /// The plant FMU for a structure file.
 pub fn plant_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec, String> {
     let structure = StructureFile::parse(structure_toml)?;
-    let (info, _) = isolated_structure::IsolatedStructure::for_structure(&structure);
+    let (info, _) = fmu_models::plant::IsolatedStructure::for_structure(&structure);
     Ok(FmuSpec {
         file_stem: file_stem.to_string(),
-        documentation: isolated_structure::docs::index_html(&info),
+        documentation: fmu_models::plant::docs::index_html(&info),
         info,
         lib_name: "isolated_structure",
         resources: vec![(
-            isolated_structure::STRUCTURE_RESOURCE.to_string(),
+            fmu_models::plant::STRUCTURE_RESOURCE.to_string(),
+            structure_toml.to_string(),
+        )],
+    })
+}
+
+/// The controller FMU for a structure file (its design model defaults).
+pub fn controller_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec, String> {
+    let structure = StructureFile::parse(structure_toml)?;
+    let (info, _) = fmu_models::controller::MrDamperControllerFmu::for_structure(&structure);
+    Ok(FmuSpec {
+        file_stem: file_stem.to_string(),
+        documentation: fmu_models::controller::docs::index_html(&info),
+        info,
+        lib_name: "mr_damper_controller",
+        resources: vec![(
+            fmu_models::controller::STRUCTURE_RESOURCE.to_string(),
             structure_toml.to_string(),
         )],
     })
@@ -49,14 +65,15 @@ pub fn shipped_fmus() -> Vec<FmuSpec> {
     let read = |p: &str| {
         std::fs::read_to_string(root.join(p)).unwrap_or_else(|e| panic!("cannot read {p}: {e}"))
     };
+    let (four, ten) = (
+        read("structures/four_story_lab.toml"),
+        read("structures/ten_story_lab.toml"),
+    );
     vec![
-        plant_spec("IsolatedStructure", &read("structures/four_story_lab.toml"))
-            .expect("valid structure"),
-        plant_spec(
-            "IsolatedStructure10",
-            &read("structures/ten_story_lab.toml"),
-        )
-        .expect("valid structure"),
+        plant_spec("IsolatedStructure", &four).expect("valid structure"),
+        plant_spec("IsolatedStructure10", &ten).expect("valid structure"),
+        controller_spec("MRDamperController", &four).expect("valid structure"),
+        controller_spec("MRDamperController10", &ten).expect("valid structure"),
     ]
 }
 
@@ -131,7 +148,16 @@ pub fn build_libraries(profile: &str) -> Result<PathBuf, String> {
     let root = repo_root();
     let status = std::process::Command::new(cargo)
         .current_dir(&root)
-        .args(["build", "--profile", profile, "--lib", "-p", "plant-fmu"])
+        .args([
+            "build",
+            "--profile",
+            profile,
+            "--lib",
+            "-p",
+            "plant-fmu",
+            "-p",
+            "controller-fmu",
+        ])
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {

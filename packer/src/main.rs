@@ -1,7 +1,7 @@
 //! `pack`: build the FMU libraries and write the .fmu archives (default: target/fmu/).
 
 use clap::Parser;
-use packer::{build_libraries, plant_spec, repo_root, shipped_fmus};
+use packer::{build_libraries, controller_spec, plant_spec, repo_root, shipped_fmus};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -14,7 +14,7 @@ struct Args {
     /// Cargo profile to build the libraries with
     #[arg(long, default_value = "release")]
     profile: String,
-    /// Also pack a plant FMU for this structure file (TOML with name, description, m, k, c)
+    /// Also pack a plant and a controller FMU for this structure file (TOML with name, description, m, k, c)
     #[arg(long, value_name = "FILE")]
     structure: Vec<PathBuf>,
     /// Rewrite the committed copies in modelDescription/ instead of checking them
@@ -45,10 +45,9 @@ fn run(args: Args) -> Result<(), String> {
             .file_stem()
             .and_then(|s| s.to_str())
             .unwrap_or("structure");
-        specs.push(
-            plant_spec(&format!("IsolatedStructure_{stem}"), &text)
-                .map_err(|e| format!("{}: {e}", file.display()))?,
-        );
+        let err = |e: String| format!("{}: {e}", file.display());
+        specs.push(plant_spec(&format!("IsolatedStructure_{stem}"), &text).map_err(err)?);
+        specs.push(controller_spec(&format!("MRDamperController_{stem}"), &text).map_err(err)?);
     }
     for spec in specs.iter().take(shipped_fmus().len()) {
         let path = spec.committed_description_path();

@@ -119,7 +119,11 @@ impl fmt::Display for HinfError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             HinfError::Parameter(p) => write!(f, "{p}"),
-            HinfError::NotHurwitz { what, max_real_part, spectral_radius } => write!(
+            HinfError::NotHurwitz {
+                what,
+                max_real_part,
+                spectral_radius,
+            } => write!(
                 f,
                 "{what} is not Hurwitz: its largest eigenvalue real part is {max_real_part:e} \
                  (spectral radius {spectral_radius:e}); the design model must be asymptotically \
@@ -131,7 +135,11 @@ impl fmt::Display for HinfError {
                  C_eps (sI - A)^-1 b1): no stabilizing Riccati solution exists; use gamma = 0 \
                  (automatic: gammaFactor * gamma_min) or a larger gamma"
             ),
-            HinfError::NoConvergence { what, iterations, residual } => write!(
+            HinfError::NoConvergence {
+                what,
+                iterations,
+                residual,
+            } => write!(
                 f,
                 "{what}: failed after {iterations} iterations (relative residual {residual:e})"
             ),
@@ -263,7 +271,8 @@ impl GeneralizedPlant {
         let ns = 2 * n + nw;
         let mut a = DMatrix::zeros(ns, ns);
         a.view_mut((0, 0), (2 * n, 2 * n)).copy_from(&a_p);
-        a.view_mut((2 * n, 0), (nw, 2 * n)).copy_from(&(&b_w * &c_p));
+        a.view_mut((2 * n, 0), (nw, 2 * n))
+            .copy_from(&(&b_w * &c_p));
         a.view_mut((2 * n, 2 * n), (nw, nw)).copy_from(&a_w);
         let mut b1 = DVector::zeros(ns);
         b1.rows_mut(0, 2 * n).copy_from(&b_p1);
@@ -318,7 +327,13 @@ impl GeneralizedPlant {
     /// eps = eps_rel * ||C11^T C11||_2.
     pub fn eps(&self, eps_rel: f64) -> f64 {
         let ctc = self.c11.transpose() * &self.c11;
-        eps_rel * ctc.symmetric_eigenvalues().iter().copied().fold(0.0, f64::max).max(f64::MIN_POSITIVE)
+        eps_rel
+            * ctc
+                .symmetric_eigenvalues()
+                .iter()
+                .copied()
+                .fold(0.0, f64::max)
+                .max(f64::MIN_POSITIVE)
     }
 
     /// C_eps = [C11; sqrt(eps) I].
@@ -404,7 +419,12 @@ impl HinfDesign {
 
     /// Riccati left side P A + A^T P + P b1 b1^T P / gamma^2 + C11^T C11 + eps I.
     pub fn riccati_lhs(&self) -> DMatrix<f64> {
-        linalg::riccati_lhs(&self.plant.a, &self.plant.r(self.gamma), &self.plant.q(self.eps), &self.p)
+        linalg::riccati_lhs(
+            &self.plant.a,
+            &self.plant.r(self.gamma),
+            &self.plant.q(self.eps),
+            &self.p,
+        )
     }
 
     /// Closed loop of the worst-case disturbance, A + b1 b1^T P / gamma^2 (Hurwitz).
@@ -496,7 +516,10 @@ impl BilinearHinfLaw {
     #[inline]
     pub fn desired_damping_parts(&self, x: &[f64], xd: &[f64], x_w: &[f64]) -> (f64, f64) {
         let n = self.stories;
-        assert!(x.len() == n && xd.len() == n && x_w.len() == self.states - 2 * n, "wrong lengths");
+        assert!(
+            x.len() == n && xd.len() == n && x_w.len() == self.states - 2 * n,
+            "wrong lengths"
+        );
         self.eval(|j| {
             if j < n {
                 x[j]
@@ -532,7 +555,9 @@ impl WeightFilter {
         Ok(WeightFilter {
             plant_states: np,
             rows,
-            c_p: (0..rows * np).map(|k| plant.c_p[(k / np, k % np)]).collect(),
+            c_p: (0..rows * np)
+                .map(|k| plant.c_p[(k / np, k % np)])
+                .collect(),
             decay: (-plant.wc * h).exp(),
             wc: plant.wc,
             h,
@@ -558,13 +583,20 @@ impl WeightFilter {
     #[inline]
     pub fn input(&self, r: usize, x_p: &[f64]) -> f64 {
         let np = self.plant_states;
-        self.c_p[r * np..(r + 1) * np].iter().zip(x_p).map(|(c, x)| c * x).sum()
+        self.c_p[r * np..(r + 1) * np]
+            .iter()
+            .zip(x_p)
+            .map(|(c, x)| c * x)
+            .sum()
     }
 
     /// One step: x_w <- e^{-wc h} x_w + (1 - e^{-wc h}) C_p x_p.
     #[inline]
     pub fn step(&self, x_p: &[f64], x_w: &mut [f64]) {
-        assert!(x_p.len() == self.plant_states && x_w.len() == self.rows, "wrong lengths");
+        assert!(
+            x_p.len() == self.plant_states && x_w.len() == self.rows,
+            "wrong lengths"
+        );
         for (r, xw) in x_w.iter_mut().enumerate() {
             let y = self.input(r, x_p);
             *xw = self.decay * *xw + (1.0 - self.decay) * y;
@@ -575,7 +607,10 @@ impl WeightFilter {
     #[inline]
     pub fn step_parts(&self, x: &[f64], xd: &[f64], x_w: &mut [f64]) {
         let n = self.plant_states / 2;
-        assert!(x.len() == n && xd.len() == n && x_w.len() == self.rows, "wrong lengths");
+        assert!(
+            x.len() == n && xd.len() == n && x_w.len() == self.rows,
+            "wrong lengths"
+        );
         for (r, xw) in x_w.iter_mut().enumerate() {
             let row = &self.c_p[r * 2 * n..(r + 1) * 2 * n];
             let (rx, rv) = row.split_at(n);
@@ -693,7 +728,18 @@ impl LqrDesign {
         let xb_s = &x * &b + &s;
         let lhs = a.transpose() * &x + &x * &a - &xb_s * xb_s.transpose() / r + &q;
         let residual = linalg::fro(&lhs) / linalg::fro(&q).max(f64::MIN_POSITIVE);
-        Ok(LqrDesign { weights: weights.clone(), a, b, q, s, r, x, k, residual, riccati })
+        Ok(LqrDesign {
+            weights: weights.clone(),
+            a,
+            b,
+            q,
+            s,
+            r,
+            x,
+            k,
+            residual,
+            riccati,
+        })
     }
 
     /// Closed loop A_p - b_f K.
@@ -702,7 +748,9 @@ impl LqrDesign {
     }
 
     pub fn law(&self) -> LqrLaw {
-        LqrLaw { k: self.k.iter().copied().collect() }
+        LqrLaw {
+            k: self.k.iter().copied().collect(),
+        }
     }
 }
 

@@ -355,8 +355,8 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
         base_shear,
     };
     let info = ModelInfo {
-        model_name: crate::MODEL_IDENTIFIER.to_string(),
-        model_identifier: crate::MODEL_IDENTIFIER,
+        model_name: super::MODEL_IDENTIFIER.to_string(),
+        model_identifier: super::MODEL_IDENTIFIER,
         description: format!(
             "{n}-story base-isolated shear building with an MR damper at the isolation layer (structure \"{}\": {})",
             structure.name, structure.description

@@ -1,0 +1,37 @@
+//! documentation/index.html of MRDamperController.
+
+use fmi2_export::ModelInfo;
+
+pub fn index_html(info: &ModelInfo) -> String {
+    let intro = r#"
+<p><b>MRDamperController</b> computes the voltage of a magnetorheological damper at the isolation layer of
+a base-isolated building, after Sakai, Terasawa and Sano: a <i>force law</i> gives the desired damper
+force f_d, a <i>voltage law</i> the voltage v that makes the real force follow it. It is a sampled-data
+controller: its outputs at a communication point come from the inputs set there (direct feedthrough),
+its internal states advance in doStep with the inputs held.</p>
+<h2>Force laws (forceLaw)</h2>
+<pre>
+x_s = [x; x'; x_w],  x_w' = -wc x_w + wc C_p [x; x']      (W1: low-pass on the floor 2..N accelerations)
+P A + A^T P + P b1 b1^T P / gamma^2 + C11^T C11 + eps I = 0,  gamma = gammaFactor * gamma_min
+c_d = -(1/rho^2) (1 + m0 |C11 x_s|^2) b2(x_s)^T P x_s,  b2(x_s) = -(x1'/m1) e_(N+1),  f_d = c_d x1'   (27), (29)-(30)
+LQR: f_d = -K x,  K from the Riccati equation of J = int qAccel sum a_i^2 + qDrift sum drift_i^2 + qVel sum x_i'^2 + rForce f^2
+</pre>
+<p>The design (gamma_min, P, K) is computed at fmi2ExitInitializationMode from the design model m, k, c
+and the weights.</p>
+<h2>Voltage laws (voltageLaw)</h2>
+<pre>
+identifier: theta = [s0a, s0b, s1 a0, s1 + s2a, s2b],  phi = [z, z v, -|x'| z, x', x' v]
+            f_hat = theta^T phi,  eps = f_hat - f_meas,  theta' = -Gamma phi eps / (rhoN + phi^T phi)
+            z_hat' = x' - (theta_3 / s1) |x'| z_hat - L eps   (17), with projection onto the bounds
+adaptive inverse (31): rho1 = s0b z + s2b x1',  v = clip((f_d - [s0a z - th3 |x1'| z + th4 x1']) / rho2, 0, vMax)
+fixed inverse: (31) with the initial estimates;  clipped on-off: v = vMax if (f_d - f_meas) f_meas > 0 else 0
+constant: v = vConst
+</pre>
+<h2>Connections with IsolatedStructure</h2>
+<pre>
+plant.x[i] -> ctrl.x[i],  plant.xd[i] -> ctrl.xd[i],  plant.f -> ctrl.f_meas,  ctrl.v -> plant.v
+ideal active: ctrl.f_d -> plant.f_act (damperModel = 0);  ideal semi-active: ctrl.f_sa -> plant.f_act
+</pre>
+"#;
+    fmi2_export::description::documentation_html(info, intro)
+}

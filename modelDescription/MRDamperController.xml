@@ -1,0 +1,372 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{f6e89e32-9adf-ab89-edd1-872c5dfec879}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="N.s/m2"><BaseUnit kg="1" m="-1" s="-1"/></Unit>
+    <Unit name="V"><BaseUnit kg="1" m="2" s="-3" A="-1"/></Unit>
+    <Unit name="N/V"><BaseUnit m="-1" s="1" A="1"/></Unit>
+    <Unit name="N/(m.V)"><BaseUnit m="-2" s="1" A="1"/></Unit>
+    <Unit name="N.s/(m.V)"><BaseUnit m="-2" s="2" A="1"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="s4/m2"><BaseUnit m="-2" s="4"/></Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="ForceLaw" description="Law giving the desired damper force f_d">
+      <Enumeration>
+        <Item name="none" value="0" description="f_d = 0"/>
+        <Item name="bilinearHinf" value="1" description="Bilinear H-infinity law, paper eq. (27) with weights (29)-(30)"/>
+        <Item name="lqr" value="2" description="LQR state feedback f_d = -K x (the linear law)"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="VoltageLaw" description="Law turning f_d into the damper voltage v">
+      <Enumeration>
+        <Item name="constant" value="0" description="v = vConst (passive-off with 0, passive-on with vMax)"/>
+        <Item name="adaptiveInverse" value="1" description="Adaptive inverse, paper eq. (31) with on-line identified LuGre parameters"/>
+        <Item name="fixedInverse" value="2" description="Eq. (31) with the initial parameters, no adaptation"/>
+        <Item name="clippedOnOff" value="3" description="Clipped on-off (Dyke et al. 1996): vMax if (f_d - f_meas) f_meas &gt; 0, else 0"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logStatusError" description="Calls that return fmi2Error or fmi2Fatal, with the reason (always logged)"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Steps that return fmi2Discard, with the reason"/>
+    <Category name="logEvents" description="State machine transitions and initialization results"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.001"/>
+  <ModelVariables>
+    <!-- index 1 -->
+    <ScalarVariable name="m[1]" valueReference="0" description="Design model: mass of floor 1 (floor 1 is the isolation layer); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.38"/>
+    </ScalarVariable>
+    <!-- index 2 -->
+    <ScalarVariable name="m[2]" valueReference="1" description="Design model: mass of floor 2 (floor 1 is the isolation layer); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.16"/>
+    </ScalarVariable>
+    <!-- index 3 -->
+    <ScalarVariable name="m[3]" valueReference="2" description="Design model: mass of floor 3 (floor 1 is the isolation layer); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.17"/>
+    </ScalarVariable>
+    <!-- index 4 -->
+    <ScalarVariable name="m[4]" valueReference="3" description="Design model: mass of floor 4 (floor 1 is the isolation layer); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1.27"/>
+    </ScalarVariable>
+    <!-- index 5 -->
+    <ScalarVariable name="k[1]" valueReference="4" description="Design model: stiffness of story 1; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="890"/>
+    </ScalarVariable>
+    <!-- index 6 -->
+    <ScalarVariable name="k[2]" valueReference="5" description="Design model: stiffness of story 2; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="1320"/>
+    </ScalarVariable>
+    <!-- index 7 -->
+    <ScalarVariable name="k[3]" valueReference="6" description="Design model: stiffness of story 3; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="1100"/>
+    </ScalarVariable>
+    <!-- index 8 -->
+    <ScalarVariable name="k[4]" valueReference="7" description="Design model: stiffness of story 4; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="1170"/>
+    </ScalarVariable>
+    <!-- index 9 -->
+    <ScalarVariable name="c[1]" valueReference="8" description="Design model: damping of story 1" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="7.585"/>
+    </ScalarVariable>
+    <!-- index 10 -->
+    <ScalarVariable name="c[2]" valueReference="9" description="Design model: damping of story 2" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0.875"/>
+    </ScalarVariable>
+    <!-- index 11 -->
+    <ScalarVariable name="c[3]" valueReference="10" description="Design model: damping of story 3" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0.024"/>
+    </ScalarVariable>
+    <!-- index 12 -->
+    <ScalarVariable name="c[4]" valueReference="11" description="Design model: damping of story 4" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0.0577"/>
+    </ScalarVariable>
+    <!-- index 13 -->
+    <ScalarVariable name="forceLaw" valueReference="12" description="Force law: 0 none, 1 bilinear H-infinity, 2 LQR" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="ForceLaw" min="0" max="2" start="1"/>
+    </ScalarVariable>
+    <!-- index 14 -->
+    <ScalarVariable name="voltageLaw" valueReference="13" description="Voltage law: 0 constant, 1 adaptive inverse, 2 fixed inverse, 3 clipped on-off" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="VoltageLaw" min="0" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 15 -->
+    <ScalarVariable name="vConst" valueReference="14" description="Voltage of the constant law; must be &lt;= vMax" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 16 -->
+    <ScalarVariable name="vMax" valueReference="15" description="Largest command voltage; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="V" min="0" start="1.25"/>
+    </ScalarVariable>
+    <!-- index 17 -->
+    <ScalarVariable name="gamma" valueReference="16" description="H-infinity attenuation level; 0 = automatic (gammaFactor * gamma_min); else must exceed gamma_min" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 18 -->
+    <ScalarVariable name="gammaFactor" valueReference="17" description="gamma = gammaFactor * gamma_min when gamma = 0; must be &gt; 1" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1" start="1.2"/>
+    </ScalarVariable>
+    <!-- index 19 -->
+    <ScalarVariable name="m0" valueReference="18" description="Constant m0 of the nonlinear weights (29)-(30): c_d grows by (1 + m0 |C11 x_s|^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s4/m2" min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 20 -->
+    <ScalarVariable name="rho" valueReference="19" description="Constant input weight W2 = rho of the H-infinity design; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1"/>
+    </ScalarVariable>
+    <!-- index 21 -->
+    <ScalarVariable name="wc" valueReference="20" description="Cutoff of the low-pass weight W1(s) = wc/(s + wc) on the floor accelerations; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" min="0" start="20"/>
+    </ScalarVariable>
+    <!-- index 22 -->
+    <ScalarVariable name="epsRel" valueReference="21" description="eps of the Riccati equation relative to ||C11^T C11|| (makes inequality 25 strict); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.000001"/>
+    </ScalarVariable>
+    <!-- index 23 -->
+    <ScalarVariable name="qAccel" valueReference="22" description="LQR cost: weight [s4/m2] on the sum of squared absolute floor accelerations" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1"/>
+    </ScalarVariable>
+    <!-- index 24 -->
+    <ScalarVariable name="qDrift" valueReference="23" description="LQR cost: weight [1/m2] on the sum of squared interstory drifts" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 25 -->
+    <ScalarVariable name="qVel" valueReference="24" description="LQR cost: weight [s2/m2] on the sum of squared floor velocities" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 26 -->
+    <ScalarVariable name="rForce" valueReference="25" description="LQR cost: weight [1/N2] on the squared force; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.001"/>
+    </ScalarVariable>
+    <!-- index 27 -->
+    <ScalarVariable name="sigma1" valueReference="26" description="Known LuGre sigma1 of the damper (assumption i); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="36.2"/>
+    </ScalarVariable>
+    <!-- index 28 -->
+    <ScalarVariable name="sigma0a_init" valueReference="27" description="Initial estimate of sigma0a (Table I initial value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/m" min="0" start="32000"/>
+    </ScalarVariable>
+    <!-- index 29 -->
+    <ScalarVariable name="sigma0b_init" valueReference="28" description="Initial estimate of sigma0b (Table I initial value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/(m.V)" min="0" start="52600"/>
+    </ScalarVariable>
+    <!-- index 30 -->
+    <ScalarVariable name="sigma2a_init" valueReference="29" description="Initial estimate of sigma2a (Table I initial value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="10.2"/>
+    </ScalarVariable>
+    <!-- index 31 -->
+    <ScalarVariable name="sigma2b_init" valueReference="30" description="Initial estimate of sigma2b (Table I initial value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/(m.V)" min="0" start="5.95"/>
+    </ScalarVariable>
+    <!-- index 32 -->
+    <ScalarVariable name="Fc_init" valueReference="31" description="Initial estimate of Fc (Table I initial value)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N" min="0" start="7.2"/>
+    </ScalarVariable>
+    <!-- index 33 -->
+    <ScalarVariable name="boundFactor" valueReference="32" description="Projection bounds of the estimates of [sigma0a, sigma0b, a0, sigma2a, sigma2b]: [initial/boundFactor, initial*boundFactor]; must be &gt; 1" causality="parameter" variability="fixed" initial="exact">
+      <Real min="1" start="10"/>
+    </ScalarVariable>
+    <!-- index 34 -->
+    <ScalarVariable name="L" valueReference="33" description="Observer gain L [m/(N.s)] of eq. (17) (the paper used 0.05)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0"/>
+    </ScalarVariable>
+    <!-- index 35 -->
+    <ScalarVariable name="Gamma[1]" valueReference="34" description="Adaptation gain of theta[1] (constant diagonal Gamma, eq. 18); 0 freezes it" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1000000000"/>
+    </ScalarVariable>
+    <!-- index 36 -->
+    <ScalarVariable name="Gamma[2]" valueReference="35" description="Adaptation gain of theta[2] (constant diagonal Gamma, eq. 18); 0 freezes it" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="1000000000"/>
+    </ScalarVariable>
+    <!-- index 37 -->
+    <ScalarVariable name="Gamma[3]" valueReference="36" description="Adaptation gain of theta[3] (constant diagonal Gamma, eq. 18); 0 freezes it" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="10000000000"/>
+    </ScalarVariable>
+    <!-- index 38 -->
+    <ScalarVariable name="Gamma[4]" valueReference="37" description="Adaptation gain of theta[4] (constant diagonal Gamma, eq. 18); 0 freezes it" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="10000"/>
+    </ScalarVariable>
+    <!-- index 39 -->
+    <ScalarVariable name="Gamma[5]" valueReference="38" description="Adaptation gain of theta[5] (constant diagonal Gamma, eq. 18); 0 freezes it" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="10000"/>
+    </ScalarVariable>
+    <!-- index 40 -->
+    <ScalarVariable name="rhoN" valueReference="39" description="Normalization N^2 = rhoN + phi^T phi of the adaptive law; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 41 -->
+    <ScalarVariable name="delta" valueReference="40" description="delta of eq. (31): smallest |rho1| the inverse divides by; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N/V" min="0" start="0.1"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="useMeasuredVoltage" valueReference="41" description="Identify with the measured voltage v_meas instead of the controller&apos;s own previous command" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="gamma_min" valueReference="42" description="H-infinity norm of the weighted plant (smallest feasible gamma); 0 unless forceLaw = bilinearHinf" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="gamma_used" valueReference="43" description="The gamma of the H-infinity design; 0 unless forceLaw = bilinearHinf" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="x[1]" valueReference="44" description="Measured displacement of floor 1 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="x[2]" valueReference="45" description="Measured displacement of floor 2 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="x[3]" valueReference="46" description="Measured displacement of floor 3 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 48 -->
+    <ScalarVariable name="x[4]" valueReference="47" description="Measured displacement of floor 4 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <!-- index 49 -->
+    <ScalarVariable name="xd[1]" valueReference="48" description="Measured velocity of floor 1 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 50 -->
+    <ScalarVariable name="xd[2]" valueReference="49" description="Measured velocity of floor 2 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 51 -->
+    <ScalarVariable name="xd[3]" valueReference="50" description="Measured velocity of floor 3 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 52 -->
+    <ScalarVariable name="xd[4]" valueReference="51" description="Measured velocity of floor 4 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
+    </ScalarVariable>
+    <!-- index 53 -->
+    <ScalarVariable name="f_meas" valueReference="52" description="Measured damper force (sampled with the previous voltage)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
+    </ScalarVariable>
+    <!-- index 54 -->
+    <ScalarVariable name="v_meas" valueReference="53" description="Measured damper voltage (used by the identifier only when useMeasuredVoltage)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
+    </ScalarVariable>
+    <!-- index 55 -->
+    <ScalarVariable name="v" valueReference="54" description="Command voltage for the damper, in [0, vMax]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
+    </ScalarVariable>
+    <!-- index 56 -->
+    <ScalarVariable name="f_d" valueReference="55" description="Desired damper force from the force law" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 57 -->
+    <ScalarVariable name="c_d" valueReference="56" description="Desired damping f_d / xd[1] (eq. 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="f_sa" valueReference="57" description="Dissipative part of f_d: f_d where f_d xd[1] &gt;= 0, else 0" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 59 -->
+    <ScalarVariable name="f_hat" valueReference="58" description="Damper force estimated by the identified LuGre model (eq. 15)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 60 -->
+    <ScalarVariable name="z_hat" valueReference="59" description="Observer estimate of the LuGre internal state (eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="eps" valueReference="60" description="Identification error f_hat - f_meas (eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <!-- index 62 -->
+    <ScalarVariable name="theta[1]" valueReference="61" description="Adapted parameter theta[1] = sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 63 -->
+    <ScalarVariable name="theta[2]" valueReference="62" description="Adapted parameter theta[2] = sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 64 -->
+    <ScalarVariable name="theta[3]" valueReference="63" description="Adapted parameter theta[3] = sigma1 a0 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m2"/>
+    </ScalarVariable>
+    <!-- index 65 -->
+    <ScalarVariable name="theta[4]" valueReference="64" description="Adapted parameter theta[4] = sigma1 + sigma2a (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="theta[5]" valueReference="65" description="Adapted parameter theta[5] = sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="sigma0a_hat" valueReference="66" description="Estimated sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="sigma0b_hat" valueReference="67" description="Estimated sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="sigma2a_hat" valueReference="68" description="Estimated sigma2a = theta[4] - sigma1 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="sigma2b_hat" valueReference="69" description="Estimated sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="Fc_hat" valueReference="70" description="Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="55" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="56" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="57" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="58" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="59" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="60" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="61" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="62" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="63" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="64" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="65" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="66" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="67" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="68" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="69" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="70" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="71" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
