@@ -591,14 +591,29 @@ fn a_panic_prints_nothing_to_stdout_or_stderr() {
         return;
     }
     let out = std::process::Command::new(std::env::current_exe().unwrap())
-        .args(["--exact", "a_panic_becomes_an_error_not_a_crash", "--nocapture", "--test-threads=1"])
+        .args([
+            "--exact",
+            "a_panic_becomes_an_error_not_a_crash",
+            "--nocapture",
+            "--test-threads=1",
+        ])
         .env("FMI2_EXPORT_CHILD", "1")
         .output()
         .unwrap();
-    assert!(out.status.success(), "child test failed: {}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.status.success(),
+        "child test failed: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     let stdout = String::from_utf8_lossy(&out.stdout);
     let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(stdout.contains("1 passed"), "the child did not run the panic test: {stdout}");
-    assert!(!stderr.contains("unlucky") && !stdout.contains("unlucky"), "the panic leaked: {stderr}{stdout}");
+    assert!(
+        stdout.contains("1 passed"),
+        "the child did not run the panic test: {stdout}"
+    );
+    assert!(
+        !stderr.contains("unlucky") && !stdout.contains("unlucky"),
+        "the panic leaked: {stderr}{stdout}"
+    );
     assert!(stderr.trim().is_empty(), "stderr: {stderr}");
 }

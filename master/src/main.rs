@@ -42,13 +42,34 @@ enum Command {
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Plant { fmu, duration, step, rms, seed, voltage, out } => {
+        Command::Plant {
+            fmu,
+            duration,
+            step,
+            rms,
+            seed,
+            voltage,
+            out,
+        } => {
             if !(duration > 0.0 && step > 0.0 && step <= duration) {
                 eprintln!("cosim: error: need 0 < --step <= --duration (got step {step}, duration {duration})");
                 return ExitCode::from(2);
             }
-            let ag = BandLimitedRandom { seed, rms, duration, dt: step, ..Default::default() }.samples();
-            let run = master::PlantRun { fmu: &fmu, ag: &ag, step, voltage, parameters: vec![] };
+            let ag = BandLimitedRandom {
+                seed,
+                rms,
+                duration,
+                dt: step,
+                ..Default::default()
+            }
+            .samples();
+            let run = master::PlantRun {
+                fmu: &fmu,
+                ag: &ag,
+                step,
+                voltage,
+                parameters: vec![],
+            };
             match master::run_plant(&run, &out) {
                 Ok(rows) => {
                     println!("plant: {rows} rows ({duration} s at {step} s, random 0-20 Hz, {rms} m/s2 RMS, seed {seed}) written to {}", out.display());

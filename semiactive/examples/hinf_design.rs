@@ -108,7 +108,10 @@ fn parse_args() -> Result<Args, String> {
 fn run() -> Result<String, String> {
     let args = parse_args()?;
     let (name, building): (String, ShearBuilding) = match &args.structure {
-        None => ("four_story_lab (built-in)".into(), ShearBuilding::four_story_lab()),
+        None => (
+            "four_story_lab (built-in)".into(),
+            ShearBuilding::four_story_lab(),
+        ),
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
             let f = StructureFile::parse(&text)?;
@@ -147,15 +150,33 @@ fn run() -> Result<String, String> {
     let w = &mut o;
     let _ = writeln!(w, "{{");
     let _ = writeln!(w, "  \"structure\": \"{name}\",");
-    let _ = writeln!(w, "  \"m\": {}, \"k\": {}, \"c\": {},", vec_json(&building.m), vec_json(&building.k), vec_json(&building.c));
+    let _ = writeln!(
+        w,
+        "  \"m\": {}, \"k\": {}, \"c\": {},",
+        vec_json(&building.m),
+        vec_json(&building.k),
+        vec_json(&building.c)
+    );
     let hw = &d.weights;
     let _ = writeln!(
         w,
         "  \"weights\": {{\"rho\": {}, \"m0\": {}, \"wc_hz\": {}, \"gamma_factor\": {}, \"gamma\": {}, \"eps_rel\": {}}},",
         num(hw.rho), num(hw.m0), num(hw.wc_hz), num(hw.gamma_factor), num(hw.gamma), num(hw.eps_rel)
     );
-    let _ = writeln!(w, "  \"stories\": {n}, \"filter_states\": {nw}, \"states\": {},", p.states());
-    let _ = writeln!(w, "  \"weighted_floors\": [{}],", p.weighted_floors.iter().map(|f| f.to_string()).collect::<Vec<_>>().join(", "));
+    let _ = writeln!(
+        w,
+        "  \"stories\": {n}, \"filter_states\": {nw}, \"states\": {},",
+        p.states()
+    );
+    let _ = writeln!(
+        w,
+        "  \"weighted_floors\": [{}],",
+        p.weighted_floors
+            .iter()
+            .map(|f| f.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     let _ = writeln!(w, "  \"wc_rad_s\": {},", num(p.wc));
     let _ = writeln!(w, "  \"A\": {},", mat_json(&p.a));
     let _ = writeln!(w, "  \"b1\": {},", dvec_json(&p.b1));
@@ -180,7 +201,10 @@ fn run() -> Result<String, String> {
     let _ = writeln!(
         w,
         "  \"lqr\": {{\"q_accel\": {}, \"q_drift\": {}, \"q_vel\": {}, \"r_force\": {},",
-        num(lw.q_accel), num(lw.q_drift), num(lw.q_vel), num(lw.r_force)
+        num(lw.q_accel),
+        num(lw.q_drift),
+        num(lw.q_vel),
+        num(lw.r_force)
     );
     let _ = writeln!(w, "    \"A\": {},", mat_json(&lqr.a));
     let _ = writeln!(w, "    \"B\": {},", dvec_json(&lqr.b));
@@ -193,7 +217,9 @@ fn run() -> Result<String, String> {
     let _ = writeln!(
         w,
         "    \"residual\": {}, \"sign_iterations\": {}, \"newton_steps\": {}}},",
-        num(lqr.residual), lr.sign_iterations, lr.newton_steps
+        num(lqr.residual),
+        lr.sign_iterations,
+        lr.newton_steps
     );
     let _ = writeln!(w, "  \"h\": {},", num(filter.h));
     let _ = writeln!(w, "  \"samples\": [");

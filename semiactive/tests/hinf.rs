@@ -5,10 +5,12 @@
 
 use nalgebra::{Complex, DMatrix, DVector};
 use semiactive::hinf::linalg::{
-    eigenvalues, hinf_norm, imaginary_axis_eigenvalues, is_hurwitz, riccati_residuals, solve_lyapunov,
-    solve_riccati,
+    eigenvalues, hinf_norm, imaginary_axis_eigenvalues, is_hurwitz, riccati_residuals,
+    solve_lyapunov, solve_riccati,
 };
-use semiactive::hinf::{GeneralizedPlant, HinfDesign, HinfError, HinfWeights, LqrDesign, LqrWeights};
+use semiactive::hinf::{
+    GeneralizedPlant, HinfDesign, HinfError, HinfWeights, LqrDesign, LqrWeights,
+};
 use semiactive::structure::ShearBuilding;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -45,14 +47,18 @@ fn four_story() -> ShearBuilding {
 fn ten_story() -> ShearBuilding {
     ShearBuilding::new(
         vec![1.38, 1.2, 1.2, 1.2, 1.2, 1.2, 1.2, 1.2, 1.2, 1.2],
-        vec![0.89e3, 6.0e3, 5.7e3, 5.4e3, 5.1e3, 4.8e3, 4.5e3, 4.2e3, 3.9e3, 3.6e3],
+        vec![
+            0.89e3, 6.0e3, 5.7e3, 5.4e3, 5.1e3, 4.8e3, 4.5e3, 4.2e3, 3.9e3, 3.6e3,
+        ],
         vec![7.585, 0.40, 0.38, 0.36, 0.34, 0.32, 0.30, 0.28, 0.26, 0.24],
     )
     .unwrap()
 }
 
 fn lcg(seed: &mut u64) -> f64 {
-    *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    *seed = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     ((*seed >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
 }
 
@@ -63,7 +69,9 @@ fn rel(a: f64, b: f64) -> f64 {
 /// Max of g on [lo, hi] by a log-spaced sweep and golden-section refinement.
 fn sweep_max(g: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
     let n = 20000;
-    let ws: Vec<f64> = (0..=n).map(|i| lo * (hi / lo).powf(i as f64 / n as f64)).collect();
+    let ws: Vec<f64> = (0..=n)
+        .map(|i| lo * (hi / lo).powf(i as f64 / n as f64))
+        .collect();
     let (mut best_i, mut best) = (0, f64::NEG_INFINITY);
     for (i, &w) in ws.iter().enumerate() {
         let v = g(w);
@@ -108,11 +116,22 @@ fn eigenvalues_of_known_matrices() {
         poly = next;
     }
     let n = roots.len();
-    let comp = DMatrix::from_fn(n, n, |i, j| if i == 0 { -poly[j + 1].re } else if i == j + 1 { 1.0 } else { 0.0 });
+    let comp = DMatrix::from_fn(n, n, |i, j| {
+        if i == 0 {
+            -poly[j + 1].re
+        } else if i == j + 1 {
+            1.0
+        } else {
+            0.0
+        }
+    });
     let ev = eigenvalues(&comp).unwrap();
     assert_eq!(ev.len(), n);
     for r in roots {
-        let d = ev.iter().map(|z| (z - r).norm()).fold(f64::INFINITY, f64::min);
+        let d = ev
+            .iter()
+            .map(|z| (z - r).norm())
+            .fold(f64::INFINITY, f64::min);
         assert!(d < 1e-10, "root {r} missed by {d}");
     }
     // a 40x40 random matrix: sum = trace, product = det
@@ -128,7 +147,11 @@ fn eigenvalues_of_known_matrices() {
     let k = 25;
     let cl = DMatrix::from_fn(2 * k, 2 * k, |i, j| {
         if i >= k && j >= k {
-            if i == j { -125.0 } else { 0.0 }
+            if i == j {
+                -125.0
+            } else {
+                0.0
+            }
         } else if i < k && j >= k {
             0.0
         } else {
@@ -136,7 +159,10 @@ fn eigenvalues_of_known_matrices() {
         }
     });
     let ev = eigenvalues(&cl).unwrap();
-    let near = ev.iter().filter(|z| (*z - Complex::new(-125.0, 0.0)).norm() < 1e-6).count();
+    let near = ev
+        .iter()
+        .filter(|z| (*z - Complex::new(-125.0, 0.0)).norm() < 1e-6)
+        .count();
     assert!(near >= k, "only {near} of {k} clustered eigenvalues found");
 }
 
@@ -144,21 +170,37 @@ fn eigenvalues_of_known_matrices() {
 fn lyapunov_solution_has_tiny_residual() {
     let mut seed = 11;
     let n = 12;
-    let a = DMatrix::from_fn(n, n, |i, j| lcg(&mut seed) + if i == j { -6.0 } else { 0.0 });
+    let a = DMatrix::from_fn(n, n, |i, j| {
+        lcg(&mut seed) + if i == j { -6.0 } else { 0.0 }
+    });
     assert!(is_hurwitz(&a).unwrap());
     let g = DMatrix::from_fn(n, n, |_, _| lcg(&mut seed));
     let q = &g * g.transpose();
     let (x, _) = solve_lyapunov(&a, &q).unwrap();
     let res = a.transpose() * &x + &x * &a + &q;
-    assert!(res.norm() < 1e-12 * q.norm(), "Lyapunov residual {}", res.norm());
+    assert!(
+        res.norm() < 1e-12 * q.norm(),
+        "Lyapunov residual {}",
+        res.norm()
+    );
 }
 
 #[test]
 fn first_order_hinf_norm_is_c_over_a() {
     // c/(s + a): norm |c|/a at w = 0
     for (a, c) in [(2.0, 3.0), (0.01, -5.0), (1e3, 1.0)] {
-        let r = hinf_norm(&DMatrix::from_element(1, 1, -a), &DMatrix::from_element(1, 1, 1.0), &DMatrix::from_element(1, 1, c)).unwrap();
-        assert!(rel(r.norm, c.abs() / a) < 1e-9, "c/(s+a) = {c}/(s+{a}): {} vs {}", r.norm, c.abs() / a);
+        let r = hinf_norm(
+            &DMatrix::from_element(1, 1, -a),
+            &DMatrix::from_element(1, 1, 1.0),
+            &DMatrix::from_element(1, 1, c),
+        )
+        .unwrap();
+        assert!(
+            rel(r.norm, c.abs() / a) < 1e-9,
+            "c/(s+a) = {c}/(s+{a}): {} vs {}",
+            r.norm,
+            c.abs() / a
+        );
     }
 }
 
@@ -171,7 +213,11 @@ fn resonant_second_order_hinf_norm() {
         let c = DMatrix::from_row_slice(1, 2, &[wn * wn, 0.0]);
         let r = hinf_norm(&a, &b, &c).unwrap();
         let exact = 1.0 / (2.0 * z * (1.0 - z * z).sqrt());
-        assert!(rel(r.norm, exact) < 1e-8, "wn {wn} z {z}: {} vs {exact}", r.norm);
+        assert!(
+            rel(r.norm, exact) < 1e-8,
+            "wn {wn} z {z}: {} vs {exact}",
+            r.norm
+        );
         assert!(rel(r.peak_frequency, wn * (1.0 - 2.0 * z * z).sqrt()) < 1e-3);
     }
     // MIMO: diag(1/(s+1), 2/(s+3)) has norm max(1, 2/3) = 1
@@ -234,7 +280,9 @@ fn generalized_plant_matches_spec_by_hand() {
     // b2 = -(x1'/m1) e_{N+1}
     let xs: Vec<f64> = (0..11).map(|i| i as f64 + 1.0).collect();
     let b2 = p.b2(&xs);
-    assert!((b2[4] + xs[4] / m[0]).abs() < e && b2.iter().enumerate().all(|(i, v)| i == 4 || *v == 0.0));
+    assert!(
+        (b2[4] + xs[4] / m[0]).abs() < e && b2.iter().enumerate().all(|(i, v)| i == 4 || *v == 0.0)
+    );
 }
 
 #[test]
@@ -248,7 +296,10 @@ fn single_story_weights_its_only_floor_and_matches_a_frequency_sweep() {
     assert_eq!(d.plant.states(), 3);
     let wc = 2.0 * PI * w.wc_hz;
     let eps = d.eps;
-    assert!(rel(eps, 1e-6) < 1e-12, "eps = {eps}: ||C11^T C11|| is 1 for C11 = [0, I]");
+    assert!(
+        rel(eps, 1e-6) < 1e-12,
+        "eps = {eps}: ||C11^T C11|| is 1 for C11 = [0, I]"
+    );
     // |z|^2 over ag for z = [x_w; sqrt(eps) x; sqrt(eps) x'; sqrt(eps) x_w]
     let g = |om: f64| {
         let s = Complex::new(0.0, om);
@@ -260,7 +311,11 @@ fn single_story_weights_its_only_floor_and_matches_a_frequency_sweep() {
         (xw.norm_sqr() * (1.0 + eps) + eps * (x.norm_sqr() + v.norm_sqr())).sqrt()
     };
     let reference = sweep_max(g, 1e-2, 1e4);
-    assert!(rel(d.gamma_min, reference) < 1e-8, "gamma_min {} vs sweep {reference}", d.gamma_min);
+    assert!(
+        rel(d.gamma_min, reference) < 1e-8,
+        "gamma_min {} vs sweep {reference}",
+        d.gamma_min
+    );
     assert!(d.riccati.residual_normalized < 1e-14);
 }
 
@@ -271,16 +326,30 @@ fn check_design(bld: &ShearBuilding, label: &str) -> HinfDesign {
     let r = &d.riccati;
     // residual: relative to ||Q|| (limited by cancellation in P A, ||P|| ||A|| >> ||Q||) and
     // normalized (backward-error-like)
-    assert!(r.residual < 1e-6, "{label}: residual rel. to ||Q|| = {}", r.residual);
-    assert!(r.residual_normalized < 1e-15, "{label}: normalized residual = {}", r.residual_normalized);
+    assert!(
+        r.residual < 1e-6,
+        "{label}: residual rel. to ||Q|| = {}",
+        r.residual
+    );
+    assert!(
+        r.residual_normalized < 1e-15,
+        "{label}: normalized residual = {}",
+        r.residual_normalized
+    );
     // recomputed here
     let lhs = d.riccati_lhs();
     assert!(lhs.norm() / d.plant.q(d.eps).norm() < 1e-6);
     // symmetric, positive definite
     assert!((&d.p - d.p.transpose()).norm() <= 1e-14 * d.p.norm());
-    assert!(d.p.clone().cholesky().is_some(), "{label}: P not positive definite");
+    assert!(
+        d.p.clone().cholesky().is_some(),
+        "{label}: P not positive definite"
+    );
     // worst-case closed loop Hurwitz
-    assert!(is_hurwitz(&d.closed_loop()).unwrap(), "{label}: A + b1 b1^T P / gamma^2 not Hurwitz");
+    assert!(
+        is_hurwitz(&d.closed_loop()).unwrap(),
+        "{label}: A + b1 b1^T P / gamma^2 not Hurwitz"
+    );
     assert!(rel(d.gamma, 1.2 * d.gamma_min) < 1e-15);
     d
 }
@@ -291,8 +360,16 @@ fn riccati_residual_tiny_four_story() {
     // gamma_min against a sweep of sigma_max(C_eps (jwI - A)^-1 b1) (no Hamiltonian involved)
     let b1 = DMatrix::from_column_slice(d.plant.states(), 1, d.plant.b1.as_slice());
     let ce = d.plant.c_eps(d.eps);
-    let sweep = sweep_max(|w| semiactive::hinf::linalg::gain_at(&d.plant.a, &b1, &ce, w).unwrap(), 0.1, 1e4);
-    assert!(rel(d.gamma_min, sweep) < 1e-7, "gamma_min {} vs sweep {sweep}", d.gamma_min);
+    let sweep = sweep_max(
+        |w| semiactive::hinf::linalg::gain_at(&d.plant.a, &b1, &ce, w).unwrap(),
+        0.1,
+        1e4,
+    );
+    assert!(
+        rel(d.gamma_min, sweep) < 1e-7,
+        "gamma_min {} vs sweep {sweep}",
+        d.gamma_min
+    );
 }
 
 #[test]
@@ -310,7 +387,10 @@ fn gamma_just_above_gamma_min_solves_and_just_below_fails() {
     let plant = &auto.plant;
 
     let above = 1.0 + 1e-4;
-    let w = HinfWeights { gamma: above * gmin, ..HinfWeights::default() };
+    let w = HinfWeights {
+        gamma: above * gmin,
+        ..HinfWeights::default()
+    };
     let d = HinfDesign::new(&bld, &w).unwrap();
     assert_eq!(d.gamma, above * gmin);
     assert!(d.riccati.residual_normalized < 1e-14);
@@ -319,20 +399,32 @@ fn gamma_just_above_gamma_min_solves_and_just_below_fails() {
 
     // the Hamiltonian: no imaginary-axis eigenvalues above gamma_min, a pair below
     let on_axis = |g: f64| imaginary_axis_eigenvalues(&plant.hamiltonian(g, eps), 1e-9).unwrap();
-    assert!(on_axis(above * gmin).is_empty(), "{:?}", on_axis(above * gmin));
+    assert!(
+        on_axis(above * gmin).is_empty(),
+        "{:?}",
+        on_axis(above * gmin)
+    );
     let below = on_axis((1.0 - 1e-4) * gmin);
     assert!(below.len() >= 2, "{below:?}");
     // ... at the peak frequency
-    assert!(below.iter().any(|z| rel(z.im.abs(), auto.norm.peak_frequency) < 1e-2));
+    assert!(below
+        .iter()
+        .any(|z| rel(z.im.abs(), auto.norm.peak_frequency) < 1e-2));
 
     // explicit gamma below: clear error with both numbers
-    let w = HinfWeights { gamma: (1.0 - 1e-4) * gmin, ..HinfWeights::default() };
+    let w = HinfWeights {
+        gamma: (1.0 - 1e-4) * gmin,
+        ..HinfWeights::default()
+    };
     match HinfDesign::new(&bld, &w) {
         Err(HinfError::GammaTooSmall { gamma, gamma_min }) => {
             assert_eq!(gamma, w.gamma);
             assert_eq!(gamma_min, gmin);
             let msg = HinfDesign::new(&bld, &w).unwrap_err().to_string();
-            assert!(msg.contains(&format!("{gmin}")) && msg.contains(&format!("{}", w.gamma)), "{msg}");
+            assert!(
+                msg.contains(&format!("{gmin}")) && msg.contains(&format!("{}", w.gamma)),
+                "{msg}"
+            );
         }
         other => panic!("expected GammaTooSmall, got {other:?}"),
     }
@@ -348,9 +440,14 @@ fn riccati_matches_its_own_definition_for_several_gammas() {
     for f in [1.01, 1.5, 3.0, 100.0] {
         let g = f * d0.gamma_min;
         let s = solve_riccati(&d0.plant.a, &d0.plant.r(g), &d0.plant.q(d0.eps)).unwrap();
-        let (res_q, res_n) = riccati_residuals(&d0.plant.a, &d0.plant.r(g), &d0.plant.q(d0.eps), &s.x);
+        let (res_q, res_n) =
+            riccati_residuals(&d0.plant.a, &d0.plant.r(g), &d0.plant.q(d0.eps), &s.x);
         assert!(res_n < 1e-15 && res_q < 1e-6, "factor {f}: {res_q} {res_n}");
-        assert!(s.sign_iterations < 40, "factor {f}: {} sign iterations", s.sign_iterations);
+        assert!(
+            s.sign_iterations < 40,
+            "factor {f}: {} sign iterations",
+            s.sign_iterations
+        );
     }
 }
 
@@ -360,7 +457,10 @@ fn design_model_without_damping_is_a_clear_error() {
     let e = HinfDesign::new(&bld, &HinfWeights::default()).unwrap_err();
     assert!(matches!(e, HinfError::NotHurwitz { .. }), "{e:?}");
     let msg = e.to_string();
-    assert!(msg.contains("not Hurwitz") && msg.contains("real part"), "{msg}");
+    assert!(
+        msg.contains("not Hurwitz") && msg.contains("real part"),
+        "{msg}"
+    );
     let e = LqrDesign::new(&bld, &LqrWeights::default()).unwrap_err();
     assert!(matches!(e, HinfError::NotHurwitz { .. }), "{e:?}");
 }
@@ -369,13 +469,55 @@ fn design_model_without_damping_is_a_clear_error() {
 fn invalid_weights_name_parameter_value_and_range() {
     let bld = four_story();
     let cases: Vec<(HinfWeights, &str)> = vec![
-        (HinfWeights { rho: 0.0, ..Default::default() }, "rho"),
-        (HinfWeights { rho: f64::NAN, ..Default::default() }, "rho"),
-        (HinfWeights { m0: -1.0, ..Default::default() }, "m0"),
-        (HinfWeights { wc_hz: 0.0, ..Default::default() }, "wc"),
-        (HinfWeights { gamma_factor: 1.0, ..Default::default() }, "gammaFactor"),
-        (HinfWeights { gamma: -2.0, ..Default::default() }, "gamma"),
-        (HinfWeights { eps_rel: 0.0, ..Default::default() }, "epsRel"),
+        (
+            HinfWeights {
+                rho: 0.0,
+                ..Default::default()
+            },
+            "rho",
+        ),
+        (
+            HinfWeights {
+                rho: f64::NAN,
+                ..Default::default()
+            },
+            "rho",
+        ),
+        (
+            HinfWeights {
+                m0: -1.0,
+                ..Default::default()
+            },
+            "m0",
+        ),
+        (
+            HinfWeights {
+                wc_hz: 0.0,
+                ..Default::default()
+            },
+            "wc",
+        ),
+        (
+            HinfWeights {
+                gamma_factor: 1.0,
+                ..Default::default()
+            },
+            "gammaFactor",
+        ),
+        (
+            HinfWeights {
+                gamma: -2.0,
+                ..Default::default()
+            },
+            "gamma",
+        ),
+        (
+            HinfWeights {
+                eps_rel: 0.0,
+                ..Default::default()
+            },
+            "epsRel",
+        ),
     ];
     for (w, name) in cases {
         match HinfDesign::new(&bld, &w) {
@@ -388,10 +530,34 @@ fn invalid_weights_name_parameter_value_and_range() {
         }
     }
     let lcases: Vec<(LqrWeights, &str)> = vec![
-        (LqrWeights { q_accel: -1.0, ..Default::default() }, "qAccel"),
-        (LqrWeights { q_drift: -1.0, ..Default::default() }, "qDrift"),
-        (LqrWeights { q_vel: f64::INFINITY, ..Default::default() }, "qVel"),
-        (LqrWeights { r_force: 0.0, ..Default::default() }, "rForce"),
+        (
+            LqrWeights {
+                q_accel: -1.0,
+                ..Default::default()
+            },
+            "qAccel",
+        ),
+        (
+            LqrWeights {
+                q_drift: -1.0,
+                ..Default::default()
+            },
+            "qDrift",
+        ),
+        (
+            LqrWeights {
+                q_vel: f64::INFINITY,
+                ..Default::default()
+            },
+            "qVel",
+        ),
+        (
+            LqrWeights {
+                r_force: 0.0,
+                ..Default::default()
+            },
+            "rForce",
+        ),
     ];
     for (w, name) in lcases {
         match LqrDesign::new(&bld, &w) {
@@ -406,19 +572,29 @@ fn invalid_weights_name_parameter_value_and_range() {
 #[test]
 fn law_equals_eq_27_and_does_not_allocate() {
     let bld = ten_story();
-    let w = HinfWeights { rho: 0.7, m0: 0.3, ..HinfWeights::default() };
+    let w = HinfWeights {
+        rho: 0.7,
+        m0: 0.3,
+        ..HinfWeights::default()
+    };
     let d = HinfDesign::new(&bld, &w).unwrap();
     let law = d.law();
     let n = d.plant.stories;
     let mut seed = 5;
-    let states: Vec<Vec<f64>> = (0..20).map(|_| (0..d.plant.states()).map(|_| lcg(&mut seed)).collect()).collect();
+    let states: Vec<Vec<f64>> = (0..20)
+        .map(|_| (0..d.plant.states()).map(|_| lcg(&mut seed)).collect())
+        .collect();
     for xs in &states {
         let x = DVector::from_column_slice(xs);
         let z = &d.plant.c11 * &x;
         let b2 = d.plant.b2(xs);
-        let want = -(1.0 / (w.rho * w.rho)) * (1.0 + w.m0 * z.norm_squared()) * b2.dot(&(&d.p * &x));
+        let want =
+            -(1.0 / (w.rho * w.rho)) * (1.0 + w.m0 * z.norm_squared()) * b2.dot(&(&d.p * &x));
         let (c_d, f_d) = law.desired_damping(xs);
-        assert!((c_d - want).abs() <= 1e-12 * want.abs().max(1e-300), "{c_d} vs {want}");
+        assert!(
+            (c_d - want).abs() <= 1e-12 * want.abs().max(1e-300),
+            "{c_d} vs {want}"
+        );
         assert_eq!(f_d, c_d * xs[n]);
         let (c2, f2) = law.desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..]);
         assert_eq!((c2, f2), (c_d, f_d));
@@ -437,7 +613,9 @@ fn law_equals_eq_27_and_does_not_allocate() {
     let mut acc = 0.0;
     for xs in &states {
         acc += law.desired_damping(xs).0;
-        acc += law.desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..]).1;
+        acc += law
+            .desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..])
+            .1;
         filter.step(&xs[..2 * n], &mut xw);
         filter.step_parts(&xs[..n], &xs[n..2 * n], &mut xw);
         acc += lqr.desired_force(&xs[..2 * n]) + lqr.desired_force_parts(&xs[..n], &xs[n..2 * n]);
@@ -453,7 +631,9 @@ fn weight_filter_step_is_exact_for_held_input() {
     let h = 1e-3;
     let f = d.weight_filter(h).unwrap();
     let mut seed = 9;
-    let xp: Vec<f64> = (0..p.plant_states()).map(|_| 0.05 * lcg(&mut seed)).collect();
+    let xp: Vec<f64> = (0..p.plant_states())
+        .map(|_| 0.05 * lcg(&mut seed))
+        .collect();
     let xw0: Vec<f64> = (0..p.filter_states()).map(|_| lcg(&mut seed)).collect();
     let mut xw = xw0.clone();
     f.step(&xp, &mut xw);
@@ -471,7 +651,12 @@ fn weight_filter_step_is_exact_for_held_input() {
         v += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (dt / 6.0);
     }
     for r in 0..p.filter_states() {
-        assert!((xw[r] - v[r]).abs() < 1e-10 * (1.0 + v[r].abs()), "{} vs {}", xw[r], v[r]);
+        assert!(
+            (xw[r] - v[r]).abs() < 1e-10 * (1.0 + v[r].abs()),
+            "{} vs {}",
+            xw[r],
+            v[r]
+        );
         assert!((f.input(r, &xp) - y[r]).abs() < 1e-12 * (1.0 + y[r].abs()));
     }
     let mut xw2 = xw0.clone();
@@ -496,7 +681,11 @@ fn lqr_cost(l: &LqrDesign, k: &DVector<f64>) -> f64 {
 #[test]
 fn lqr_gain_solves_its_care_and_is_optimal() {
     for bld in [four_story(), ten_story()] {
-        let weights = LqrWeights { q_drift: 1e3, q_vel: 1.0, ..LqrWeights::default() };
+        let weights = LqrWeights {
+            q_drift: 1e3,
+            q_vel: 1.0,
+            ..LqrWeights::default()
+        };
         for w in [LqrWeights::default(), weights] {
             let l = LqrDesign::new(&bld, &w).unwrap();
             let n = bld.stories();
@@ -517,7 +706,10 @@ fn lqr_gain_solves_its_care_and_is_optimal() {
                 // 1e-3 of each gain entry (gains differ by orders of magnitude)
                 let dk = DVector::from_fn(2 * n, |i, _| 1e-3 * lcg(&mut seed) * l.k[i].abs());
                 let j1 = lqr_cost(&l, &(&l.k + &dk));
-                assert!(j1 > j0 * (1.0 + 1e-12), "perturbed gain is better: {j1} vs {j0}");
+                assert!(
+                    j1 > j0 * (1.0 + 1e-12),
+                    "perturbed gain is better: {j1} vs {j0}"
+                );
             }
             // the optimal cost matrix is X itself
             assert!(rel(j0, l.x.trace()) < 1e-9, "{j0} vs {}", l.x.trace());

@@ -178,9 +178,17 @@ pub fn eigenvalues(m: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, HinfError> {
         let (s, t) = if its.is_multiple_of(10) {
             let sigma = h[(hi, hi - 1)].abs() + h[(hi - 1, hi - 2)].abs();
             let d = h[(hi, hi)];
-            (2.0 * d + 1.5 * sigma, d * d + 1.5 * sigma * d + sigma * sigma)
+            (
+                2.0 * d + 1.5 * sigma,
+                d * d + 1.5 * sigma * d + sigma * sigma,
+            )
         } else {
-            let (a, bb, c, d) = (h[(hi - 1, hi - 1)], h[(hi - 1, hi)], h[(hi, hi - 1)], h[(hi, hi)]);
+            let (a, bb, c, d) = (
+                h[(hi - 1, hi - 1)],
+                h[(hi - 1, hi)],
+                h[(hi, hi - 1)],
+                h[(hi, hi)],
+            );
             (a + d, a * d - bb * c)
         };
         // first column of p(H) restricted to the window
@@ -353,7 +361,12 @@ pub fn gain_at(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>, w: f64) -> 
 
 /// The Hamiltonian `[[A, B B^T / gamma^2], [-C^T C, -A^T]]` of `C (sI - A)^-1 B` at level gamma:
 /// gamma is a singular value of G(jw) iff jw is one of its eigenvalues.
-pub fn norm_hamiltonian(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>, gamma: f64) -> DMatrix<f64> {
+pub fn norm_hamiltonian(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    gamma: f64,
+) -> DMatrix<f64> {
     let r = (b * b.transpose()) / (gamma * gamma);
     let q = c.transpose() * c;
     hamiltonian(a, &r, &q)
@@ -371,7 +384,10 @@ pub fn hamiltonian(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>) -> DMat
 }
 
 /// Eigenvalues `lambda` of `h` treated as lying on the imaginary axis: `|Re| <= tol * max(|lambda|, 1)`.
-pub fn imaginary_axis_eigenvalues(h: &DMatrix<f64>, tol: f64) -> Result<Vec<Complex<f64>>, HinfError> {
+pub fn imaginary_axis_eigenvalues(
+    h: &DMatrix<f64>,
+    tol: f64,
+) -> Result<Vec<Complex<f64>>, HinfError> {
     Ok(eigenvalues(h)?
         .into_iter()
         .filter(|z| z.re.abs() <= tol * z.norm().max(1.0))
@@ -409,7 +425,11 @@ pub const IMAG_AXIS_TOL: f64 = 1e-6;
 /// 3. else gl = max sigma(G(j w)) over the midpoints of consecutive w_k (and the w_k); repeat.
 ///
 /// Errors: A not Hurwitz (the norm is infinite or undefined), non-convergence.
-pub fn hinf_norm(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> Result<NormResult, HinfError> {
+pub fn hinf_norm(
+    a: &DMatrix<f64>,
+    b: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+) -> Result<NormResult, HinfError> {
     require_hurwitz(a, "A of the system whose H-infinity norm is computed")?;
     let gain = |w: f64| -> Result<f64, HinfError> {
         gain_at(a, b, c, w).ok_or(HinfError::NoConvergence {
@@ -433,7 +453,13 @@ pub fn hinf_norm(a: &DMatrix<f64>, b: &DMatrix<f64>, c: &DMatrix<f64>) -> Result
         }
     }
     if lower == 0.0 {
-        return Ok(NormResult { norm: 0.0, lower: 0.0, upper: 0.0, peak_frequency: 0.0, iterations: 0 });
+        return Ok(NormResult {
+            norm: 0.0,
+            lower: 0.0,
+            upper: 0.0,
+            peak_frequency: 0.0,
+            iterations: 0,
+        });
     }
     for it in 1..=NORM_MAX_ITERATIONS {
         let level = (1.0 + 2.0 * NORM_REL_TOL) * lower;
@@ -520,7 +546,11 @@ pub fn matrix_sign(h: &DMatrix<f64>) -> Result<(DMatrix<f64>, usize), HinfError>
             iterations: it,
             residual: prev_change,
         })?;
-        let c = if scaling { (-logdet / n as f64).exp() } else { 1.0 };
+        let c = if scaling {
+            (-logdet / n as f64).exp()
+        } else {
+            1.0
+        };
         let znew = (&z * c + inv * (1.0 / c)) * 0.5;
         let change = norm1(&(&znew - &z)) / norm1(&znew);
         z = znew;
@@ -554,7 +584,10 @@ pub fn matrix_sign(h: &DMatrix<f64>) -> Result<(DMatrix<f64>, usize), HinfError>
 
 /// Solution of `A^T X + X A + Q = 0` for Hurwitz A, by the scaled sign-function iteration
 /// `A_k+1 = (c A_k + (c A_k)^-1)/2`, `Q_k+1 = (c Q_k + A_k^-T Q_k A_k^-1 / c)/2`, `X = Q_inf / 2`.
-pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<(DMatrix<f64>, usize), HinfError> {
+pub fn solve_lyapunov(
+    a: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+) -> Result<(DMatrix<f64>, usize), HinfError> {
     let n = a.nrows();
     let mut ak = a.clone();
     let mut qk = q.clone();
@@ -565,7 +598,11 @@ pub fn solve_lyapunov(a: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<(DMatrix<f64
             iterations: it,
             residual: f64::NAN,
         })?;
-        let c = if scaling { (-logdet / n as f64).exp() } else { 1.0 };
+        let c = if scaling {
+            (-logdet / n as f64).exp()
+        } else {
+            1.0
+        };
         let anew = (&ak * c + &inv * (1.0 / c)) * 0.5;
         let qnew = (&qk * c + inv.transpose() * &qk * &inv * (1.0 / c)) * 0.5;
         let change = norm1(&(&anew - &ak)) / norm1(&anew);
@@ -623,7 +660,12 @@ pub struct RiccatiSolution {
 }
 
 /// Left side `X A + A^T X + X R X + Q`.
-pub fn riccati_lhs(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>, x: &DMatrix<f64>) -> DMatrix<f64> {
+pub fn riccati_lhs(
+    a: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    x: &DMatrix<f64>,
+) -> DMatrix<f64> {
     let xa = x * a;
     &xa + xa.transpose() + x * r * x + q
 }
@@ -632,12 +674,20 @@ pub fn riccati_lhs(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>, x: &DMa
 pub const RICCATI_MAX_RESIDUAL: f64 = 1e-12;
 
 /// `(||lhs||_F / ||Q||_F, ||lhs||_F / (||Q||_F + 2 ||A||_F ||X||_F + ||R||_F ||X||_F^2))`.
-pub fn riccati_residuals(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>, x: &DMatrix<f64>) -> (f64, f64) {
+pub fn riccati_residuals(
+    a: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+    x: &DMatrix<f64>,
+) -> (f64, f64) {
     let f = fro(&riccati_lhs(a, r, q, x));
     let qn = fro(q);
     let xn = fro(x);
     let scale = qn + 2.0 * fro(a) * xn + fro(r) * xn * xn;
-    (f / qn.max(f64::MIN_POSITIVE), f / scale.max(f64::MIN_POSITIVE))
+    (
+        f / qn.max(f64::MIN_POSITIVE),
+        f / scale.max(f64::MIN_POSITIVE),
+    )
 }
 
 /// Stabilizing solution X of `X A + A^T X + X R X + Q = 0` (Q, R symmetric; the H-infinity case
@@ -649,7 +699,11 @@ pub fn riccati_residuals(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>, x
 /// reduce the residual. The computation runs in balanced coordinates `x = T x~` (T diagonal, from
 /// balancing A), which is exact (X = T^-1 X~ T^-1) and improves conditioning for models whose
 /// states have very different scales (m, m/s, m/s^2).
-pub fn solve_riccati(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>) -> Result<RiccatiSolution, HinfError> {
+pub fn solve_riccati(
+    a: &DMatrix<f64>,
+    r: &DMatrix<f64>,
+    q: &DMatrix<f64>,
+) -> Result<RiccatiSolution, HinfError> {
     let n = a.nrows();
     let (_, t) = balance(a);
     // A~ = T^-1 A T, R~ = T^-1 R T^-1, Q~ = T Q T, X = T^-1 X~ T^-1
@@ -686,7 +740,9 @@ pub fn solve_riccati(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>) -> Re
     for _ in 0..NEWTON_MAX_STEPS {
         let acl = &at + &rt * &xt;
         let lhs = riccati_lhs(&at, &rt, &qt, &xt);
-        let Ok((d, _)) = solve_lyapunov(&acl, &lhs) else { break };
+        let Ok((d, _)) = solve_lyapunov(&acl, &lhs) else {
+            break;
+        };
         let cand = symmetrize(&(&xt + d));
         let res = rel_residual(&unscale(&cand));
         if !res.is_finite() || res >= best.1 {
@@ -712,12 +768,20 @@ pub fn solve_riccati(a: &DMatrix<f64>, r: &DMatrix<f64>, q: &DMatrix<f64>) -> Re
     }
     if residual_normalized.is_nan() || residual_normalized > RICCATI_MAX_RESIDUAL {
         return Err(HinfError::NoConvergence {
-            what: "Riccati: normalized residual above 1e-12 after sign function and Newton refinement",
+            what:
+                "Riccati: normalized residual above 1e-12 after sign function and Newton refinement",
             iterations: sign_iterations + newton_steps,
             residual: residual_normalized,
         });
     }
-    Ok(RiccatiSolution { x, residual, residual_normalized, residual_sign, sign_iterations, newton_steps })
+    Ok(RiccatiSolution {
+        x,
+        residual,
+        residual_normalized,
+        residual_sign,
+        sign_iterations,
+        newton_steps,
+    })
 }
 
 /// `v^T M v` helper used by tests and designs.

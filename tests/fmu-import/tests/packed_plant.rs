@@ -6,7 +6,9 @@ use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
 use semiactive::damper::{Damper, LuGreParams};
-use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL};
+use semiactive::plant::{
+    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
+};
 use semiactive::structure::StructureFile;
 use std::path::PathBuf;
 
@@ -16,16 +18,30 @@ fn repo() -> PathBuf {
 
 fn packed(name: &str) -> PathBuf {
     let p = repo().join("target/fmu").join(format!("{name}.fmu"));
-    assert!(p.exists(), "{} is missing: run `cargo run --release -p packer` first", p.display());
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo run --release -p packer` first",
+        p.display()
+    );
     p
 }
 
 fn compare(fmu: &str, structure_file: &str, steps: usize) {
-    let import: Fmi2Import = fmi::import::from_path(packed(fmu)).expect("the fmi crate loads the FMU");
+    let import: Fmi2Import =
+        fmi::import::from_path(packed(fmu)).expect("the fmi crate loads the FMU");
     let md = import.model_description();
     assert_eq!(md.fmi_version, "2.0");
-    let vr = |name: &str| md.model_variables.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{fmu} has no variable {name}")).value_reference;
-    let structure = StructureFile::parse(&std::fs::read_to_string(repo().join(structure_file)).unwrap()).unwrap();
+    let vr = |name: &str| {
+        md.model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .unwrap_or_else(|| panic!("{fmu} has no variable {name}"))
+            .value_reference
+    };
+    let structure =
+        StructureFile::parse(&std::fs::read_to_string(repo().join(structure_file)).unwrap())
+            .unwrap();
     let n = structure.m.len();
     let names: Vec<String> = (1..=n)
         .flat_map(|i| ["x", "xd", "a", "drift"].map(|s| format!("{s}[{i}]")))
@@ -34,7 +50,9 @@ fn compare(fmu: &str, structure_file: &str, steps: usize) {
     let out_vrs: Vec<u32> = names.iter().map(|s| vr(s)).collect();
     let (ag_vr, v_vr) = (vr("ag"), vr("v"));
 
-    let mut inst = import.instantiate_cs("packed", false, false).expect("instantiate");
+    let mut inst = import
+        .instantiate_cs("packed", false, false)
+        .expect("instantiate");
     inst.setup_experiment(None, 0.0, None).unwrap();
     Common::enter_initialization_mode(&mut inst).unwrap();
     Common::exit_initialization_mode(&mut inst).unwrap();
@@ -56,7 +74,8 @@ fn compare(fmu: &str, structure_file: &str, steps: usize) {
     for k in 0..steps {
         let t = k as f64 * 1e-3;
         let u = PlantInputs {
-            ag: 1.5 * (2.0 * std::f64::consts::PI * 1.7 * t).sin() + 0.5 * (2.0 * std::f64::consts::PI * 11.0 * t).cos(),
+            ag: 1.5 * (2.0 * std::f64::consts::PI * 1.7 * t).sin()
+                + 0.5 * (2.0 * std::f64::consts::PI * 11.0 * t).cos(),
             v: [0.0, 1.25, 0.5, 0.9][(k / 250) % 4],
             f_act: 0.0,
         };
@@ -65,13 +84,24 @@ fn compare(fmu: &str, structure_file: &str, steps: usize) {
         inst.get_real(&out_vrs, &mut got).unwrap();
         plant.step(&u, 1e-3).unwrap();
         plant.outputs(&u, &mut out, &mut scratch);
-        let want: Vec<f64> = (0..n).flat_map(|i| [out.x[i], out.xd[i], out.a[i], out.drift[i]]).chain([out.f, out.z, out.base_shear]).collect();
+        let want: Vec<f64> = (0..n)
+            .flat_map(|i| [out.x[i], out.xd[i], out.a[i], out.drift[i]])
+            .chain([out.f, out.z, out.base_shear])
+            .collect();
         for (j, (g, w)) in got.iter().zip(&want).enumerate() {
-            assert_eq!(g.to_bits(), w.to_bits(), "{fmu} step {k}: {} = {g:e} from the FMU, {w:e} in process", names[j]);
+            assert_eq!(
+                g.to_bits(),
+                w.to_bits(),
+                "{fmu} step {k}: {} = {g:e} from the FMU, {w:e} in process",
+                names[j]
+            );
         }
         max_x1 = max_x1.max(out.x[0].abs());
     }
-    assert!(max_x1 > 1e-4, "the run must move the building ({max_x1:e} m)");
+    assert!(
+        max_x1 > 1e-4,
+        "the run must move the building ({max_x1:e} m)"
+    );
     Common::terminate(&mut inst).unwrap();
 }
 
