@@ -1,5 +1,7 @@
-//! The co-simulation master (grows with the study issue). For now: drive one plant FMU with a
-//! ground motion and record every output to CSV.
+//! The co-simulation master (grows with the study issue): [`cosim`] runs a plant and a controller
+//! FMU in closed loop; [`run_plant`] drives the plant alone and writes every output to CSV.
+
+pub mod cosim;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};

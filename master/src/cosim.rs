@@ -1,0 +1,276 @@
+//! Co-simulation of FMI 2.0 Co-Simulation FMUs loaded through the `fmi` crate, in the order of
+//! SPEC section 4, with a fixed communication step.
+//!
+//! At each communication point t_k: set the ground motion ag(t_k) on the FMUs that have it, then
+//! for each FMU in order (plant first, then controller) set its inputs from the connections
+//! (reading the source FMU's outputs as they are now) ... in detail, with the plant and the
+//! controller: read the plant's outputs, set the controller's inputs, read the controller's
+//! outputs (v, which depend on those inputs), set the plant's inputs, then doStep every FMU
+//! from t_k to t_k + h.
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
+use fmi::schema::fmi2::{Causality, ScalarVariableElement};
+use fmi::traits::FmiImport;
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+
+/// A value to set on a parameter or input, converted to the variable's FMI type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl From<f64> for Value {
+    fn from(v: f64) -> Self {
+        Value::Real(v)
+    }
+}
+impl From<i32> for Value {
+    fn from(v: i32) -> Self {
+        Value::Integer(v)
+    }
+}
+impl From<bool> for Value {
+    fn from(v: bool) -> Self {
+        Value::Boolean(v)
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum VarKind {
+    Real,
+    Integer,
+    Boolean,
+    Other,
+}
+
+#[derive(Clone, Debug)]
+struct VarInfo {
+    vr: u32,
+    causality: Causality,
+    kind: VarKind,
+}
+
+/// One loaded, instantiated FMU.
+pub struct Fmu {
+    pub name: String,
+    pub path: PathBuf,
+    _import: Box<Fmi2Import>,
+    inst: InstanceCS,
+    vars: HashMap<String, VarInfo>,
+}
+
+fn fmi_err(fmu: &str, what: &str, t: Option<f64>, e: impl std::fmt::Display) -> String {
+    match t {
+        Some(t) => format!("{fmu}: {what} failed at t = {t}: {e}"),
+        None => format!("{fmu}: {what} failed: {e}"),
+    }
+}
+
+impl Fmu {
+    pub fn load(name: &str, path: &Path) -> Result<Fmu, String> {
+        if !path.exists() {
+            return Err(format!("{name}: FMU file {} does not exist", path.display()));
+        }
+        let import: Box<Fmi2Import> = Box::new(fmi::import::from_path(path).map_err(|e| format!("{name}: cannot load {}: {e}", path.display()))?);
+        let md = import.model_description();
+        let vars = md
+            .model_variables
+            .variables
+            .iter()
+            .map(|v| {
+                let kind = match v.elem {
+                    ScalarVariableElement::Real { .. } => VarKind::Real,
+                    ScalarVariableElement::Integer { .. } | ScalarVariableElement::Enumeration { .. } => VarKind::Integer,
+                    ScalarVariableElement::Boolean { .. } => VarKind::Boolean,
+                    _ => VarKind::Other,
+                };
+                (v.name.clone(), VarInfo { vr: v.value_reference, causality: v.causality.clone(), kind })
+            })
+            .collect();
+        let inst = import.instantiate_cs(name, false, false).map_err(|e| fmi_err(name, "fmi2Instantiate", None, e))?;
+        Ok(Fmu { name: name.to_string(), path: path.to_path_buf(), _import: import, inst, vars })
+    }
+
+    fn var(&self, name: &str) -> Result<&VarInfo, String> {
+        self.vars.get(name).ok_or_else(|| format!("{}: no variable named \"{name}\" in {}", self.name, self.path.display()))
+    }
+
+    /// The value reference of a Real variable with one of `causalities`.
+    pub fn real_vr(&self, name: &str, causalities: &[Causality]) -> Result<u32, String> {
+        let v = self.var(name)?;
+        if v.kind != VarKind::Real {
+            return Err(format!("{}: \"{name}\" is not a Real variable", self.name));
+        }
+        if !causalities.contains(&v.causality) {
+            return Err(format!("{}: \"{name}\" has causality {:?}, expected one of {causalities:?}", self.name, v.causality));
+        }
+        Ok(v.vr)
+    }
+
+    pub fn has(&self, name: &str) -> bool {
+        self.vars.contains_key(name)
+    }
+
+    /// Set a parameter (before initialization) by name, converted to its type.
+    pub fn set_parameter(&mut self, name: &str, value: Value) -> Result<(), String> {
+        let v = self.var(name)?.clone();
+        if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+            return Err(format!("{}: \"{name}\" is a {:?} variable, not a parameter or input", self.name, v.causality));
+        }
+        let r = match (v.kind, value) {
+            (VarKind::Real, Value::Real(x)) => self.inst.set_real(&[v.vr], &[x]).map(|_| ()),
+            (VarKind::Real, Value::Integer(x)) => self.inst.set_real(&[v.vr], &[x as f64]).map(|_| ()),
+            (VarKind::Integer, Value::Integer(x)) => self.inst.set_integer(&[v.vr], &[x]).map(|_| ()),
+            (VarKind::Boolean, Value::Boolean(x)) => self.inst.set_boolean(&[v.vr], &[x as i32]).map(|_| ()),
+            (k, val) => return Err(format!("{}: \"{name}\" is of type {k:?}, cannot take {val:?}", self.name)),
+        };
+        r.map_err(|e| fmi_err(&self.name, &format!("setting {name} = {value:?}"), None, e))
+    }
+
+    pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), String> {
+        self.inst.get_real(vrs, out).map(|_| ()).map_err(|e| fmi_err(&self.name, "fmi2GetReal", Some(t), e))
+    }
+
+    pub fn set_reals(&mut self, vrs: &[u32], values: &[f64], t: f64) -> Result<(), String> {
+        self.inst.set_real(vrs, values).map(|_| ()).map_err(|e| fmi_err(&self.name, "fmi2SetReal", Some(t), e))
+    }
+
+    pub fn initialize(&mut self, start: f64) -> Result<(), String> {
+        let n = self.name.clone();
+        self.inst.setup_experiment(None, start, None).map_err(|e| fmi_err(&n, "fmi2SetupExperiment", None, e))?;
+        Common::enter_initialization_mode(&mut self.inst).map_err(|e| fmi_err(&n, "fmi2EnterInitializationMode", None, e))?;
+        Common::exit_initialization_mode(&mut self.inst).map_err(|e| fmi_err(&n, "fmi2ExitInitializationMode", None, e))?;
+        Ok(())
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.inst.do_step(t, h, true).map(|_| ()).map_err(|e| fmi_err(&self.name, "fmi2DoStep", Some(t), e))
+    }
+
+    pub fn terminate(&mut self) {
+        let _ = Common::terminate(&mut self.inst);
+    }
+}
+
+/// A connection `from` (an output of the plant or the controller) -> `to` (an input of the other).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Connection {
+    pub from: String,
+    pub to: String,
+}
+
+impl Connection {
+    pub fn new(from: &str, to: &str) -> Self {
+        Connection { from: from.into(), to: to.into() }
+    }
+}
+
+/// The plant-controller connections of SPEC section 4 for an N-story structure, with the
+/// controller's output `to_plant` ("v", or "f_d" / "f_sa" into `f_act` for the ideal cases).
+pub fn standard_connections(n: usize, ideal: Option<&str>) -> (Vec<Connection>, Vec<Connection>) {
+    let mut to_ctrl: Vec<Connection> = (1..=n)
+        .flat_map(|i| [Connection::new(&format!("x[{i}]"), &format!("x[{i}]")), Connection::new(&format!("xd[{i}]"), &format!("xd[{i}]"))])
+        .collect();
+    to_ctrl.push(Connection::new("f", "f_meas"));
+    let to_plant = match ideal {
+        None => vec![Connection::new("v", "v")],
+        Some(out) => vec![Connection::new(out, "f_act")],
+    };
+    (to_ctrl, to_plant)
+}
+
+/// A closed-loop run of a plant FMU and a controller FMU.
+pub struct ClosedLoop {
+    pub plant: Fmu,
+    pub controller: Fmu,
+    to_ctrl: (Vec<u32>, Vec<u32>),
+    to_plant: (Vec<u32>, Vec<u32>),
+    ag_vr: u32,
+    buf: Vec<f64>,
+}
+
+/// Recorded trajectories: one row per communication point, columns named.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Record {
+    pub columns: Vec<String>,
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Record {
+    pub fn column(&self, name: &str) -> Option<Vec<f64>> {
+        let j = self.columns.iter().position(|c| c == name)?;
+        Some(self.rows.iter().map(|r| r[j]).collect())
+    }
+}
+
+impl ClosedLoop {
+    /// Check every connection (names, causalities, types) and build the loop. Parameters are
+    /// set on the FMUs before [`ClosedLoop::run`] initializes them.
+    pub fn new(plant: Fmu, controller: Fmu, to_ctrl: &[Connection], to_plant: &[Connection]) -> Result<Self, String> {
+        let out = [Causality::Output];
+        let inp = [Causality::Input];
+        let mut a = (vec![], vec![]);
+        for c in to_ctrl {
+            a.0.push(plant.real_vr(&c.from, &out)?);
+            a.1.push(controller.real_vr(&c.to, &inp)?);
+        }
+        let mut b = (vec![], vec![]);
+        for c in to_plant {
+            b.0.push(controller.real_vr(&c.from, &out)?);
+            b.1.push(plant.real_vr(&c.to, &inp)?);
+        }
+        let ag_vr = plant.real_vr("ag", &inp)?;
+        let n = a.0.len().max(b.0.len());
+        Ok(ClosedLoop { plant, controller, to_ctrl: a, to_plant: b, ag_vr, buf: vec![0.0; n] })
+    }
+
+    /// Run from t = 0 over the samples of `ag` (step h), recording `plant_rec` and `ctrl_rec`
+    /// (output names) at every `decimation`-th communication point.
+    pub fn run(&mut self, ag: &[f64], h: f64, plant_rec: &[&str], ctrl_rec: &[&str], decimation: usize) -> Result<Record, String> {
+        let any = [Causality::Output, Causality::Input, Causality::Parameter, Causality::CalculatedParameter];
+        let p_vrs: Vec<u32> = plant_rec.iter().map(|n| self.plant.real_vr(n, &any)).collect::<Result<_, _>>()?;
+        let c_vrs: Vec<u32> = ctrl_rec.iter().map(|n| self.controller.real_vr(n, &any)).collect::<Result<_, _>>()?;
+        let mut rec = Record { columns: std::iter::once("time".to_string()).chain(std::iter::once("ag".into())).chain(plant_rec.iter().map(|s| format!("plant.{s}"))).chain(ctrl_rec.iter().map(|s| format!("ctrl.{s}"))).collect(), rows: vec![] };
+        self.plant.initialize(0.0)?;
+        self.controller.initialize(0.0)?;
+        let mut pv = vec![0.0; p_vrs.len()];
+        let mut cv = vec![0.0; c_vrs.len()];
+        let decimation = decimation.max(1);
+        let result = (|| -> Result<(), String> {
+            for (k, &a) in ag.iter().enumerate() {
+                let t = k as f64 * h;
+                self.plant.set_reals(&[self.ag_vr], &[a], t)?;
+                // SPEC 4: plant outputs -> controller inputs -> controller outputs -> plant inputs.
+                let n = self.to_ctrl.0.len();
+                self.plant.get_reals(&self.to_ctrl.0, &mut self.buf[..n], t)?;
+                self.controller.set_reals(&self.to_ctrl.1, &self.buf[..n], t)?;
+                let m = self.to_plant.0.len();
+                self.controller.get_reals(&self.to_plant.0, &mut self.buf[..m], t)?;
+                self.plant.set_reals(&self.to_plant.1, &self.buf[..m], t)?;
+                if k % decimation == 0 {
+                    self.plant.get_reals(&p_vrs, &mut pv, t)?;
+                    self.controller.get_reals(&c_vrs, &mut cv, t)?;
+                    let mut row = Vec::with_capacity(2 + pv.len() + cv.len());
+                    row.push(t);
+                    row.push(a);
+                    row.extend_from_slice(&pv);
+                    row.extend_from_slice(&cv);
+                    rec.rows.push(row);
+                }
+                if k + 1 == ag.len() {
+                    break;
+                }
+                self.plant.do_step(t, h)?;
+                self.controller.do_step(t, h)?;
+            }
+            Ok(())
+        })();
+        self.plant.terminate();
+        self.controller.terminate();
+        result.map(|_| rec)
+    }
+}
