@@ -1,0 +1,203 @@
+//! MRDamperController through its C entry points: signatures, parameter errors, the design at
+//! fmi2ExitInitializationMode, feedthrough, FMU state, allocation-free steps.
+
+use fmi2_export::testing::{callbacks, last_error};
+use fmi2_export::types::*;
+use mr_damper_controller::*;
+use semiactive::structure::StructureFile;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+
+struct Counting;
+thread_local! {
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCS.with(|c| c.set(c.get() + 1));
+        System.alloc(l)
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        ALLOCS.with(|c| c.set(c.get() + 1));
+        System.realloc(p, l, n)
+    }
+}
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+struct Ctrl {
+    c: fmi2Component,
+    name: String,
+    info: fmi2_export::ModelInfo,
+}
+
+impl Drop for Ctrl {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+fn instantiate(name: &str) -> Ctrl {
+    let (info, _) = MrDamperControllerFmu::for_structure(&StructureFile::four_story_lab());
+    let cb = callbacks();
+    let n = CString::new(name).unwrap();
+    let g = CString::new(fmi2_export::content_guid(&info)).unwrap();
+    let c = unsafe { fmi2Instantiate(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0) };
+    assert!(!c.is_null());
+    Ctrl { c, name: name.into(), info }
+}
+
+impl Ctrl {
+    fn vr(&self, name: &str) -> u32 {
+        self.info.table.find(name).unwrap_or_else(|| panic!("no {name}"))
+    }
+    fn set(&self, name: &str, v: f64) -> fmi2Status {
+        let vr = self.vr(name);
+        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
+    }
+    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
+        let vr = self.vr(name);
+        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
+    }
+    fn get(&self, name: &str) -> f64 {
+        let vr = self.vr(name);
+        let mut v = f64::NAN;
+        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) }, fmi2OK, "{:?}", last_error(&self.name));
+        v
+    }
+    fn init(&self) -> fmi2Status {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
+            fmi2ExitInitializationMode(self.c)
+        }
+    }
+    fn err(&self) -> String {
+        last_error(&self.name).unwrap_or_default()
+    }
+    /// Value references of x[1..4], xd[1..4], f_meas, in that order.
+    fn input_vrs(&self) -> [u32; 9] {
+        let mut v = [0; 9];
+        for i in 0..4 {
+            v[i] = self.vr(&format!("x[{}]", i + 1));
+            v[4 + i] = self.vr(&format!("xd[{}]", i + 1));
+        }
+        v[8] = self.vr("f_meas");
+        v
+    }
+    /// Set a smooth, made-up measurement for sample k (no allocation).
+    fn set_state(&self, vrs: &[u32; 9], k: usize) {
+        let t = k as f64 * 1e-3;
+        let mut vals = [0.0; 9];
+        for i in 0..4 {
+            let ph = 2.0 * std::f64::consts::PI * 1.6 * t + i as f64;
+            vals[i] = 1e-3 * (i + 1) as f64 * ph.sin();
+            vals[4 + i] = 1e-2 * (i + 1) as f64 * ph.cos();
+        }
+        vals[8] = 5.0 * (2.0 * std::f64::consts::PI * 1.6 * t).cos();
+        assert_eq!(unsafe { fmi2SetReal(self.c, vrs.as_ptr(), 9, vals.as_ptr()) }, fmi2OK);
+    }
+}
+
+#[test]
+fn entry_points_have_the_official_signatures() {
+    fmi2_export::check_official_signatures!();
+}
+
+#[test]
+fn bad_parameters_give_a_clear_error_at_initialization() {
+    for (name, value, needle) in [
+        ("rho", 0.0, "\"rho\" = 0 is outside its allowed range (0, inf)"),
+        ("vMax", 0.0, "\"vMax\" = 0 is outside its allowed range (0, inf)"),
+        ("gammaFactor", 1.0, "\"gammaFactor\" = 1 is outside its allowed range (1, inf)"),
+        ("rForce", 0.0, "\"rForce\" = 0"),
+        ("rhoN", 0.0, "\"rhoN\" = 0"),
+        ("m[2]", 0.0, "\"m[2]\" = 0"),
+        ("vConst", 2.0, "\"vConst\" = 2 is outside its allowed range [0, 1.25]"),
+        ("gamma", 1.0, "gamma_min"),
+    ] {
+        let c = instantiate(&format!("bad-{name}"));
+        assert_eq!(c.set(name, value), fmi2OK, "{name}");
+        assert_eq!(c.init(), fmi2Error, "{name} = {value} accepted");
+        assert!(c.err().contains(needle), "{name}: {}", c.err());
+    }
+    // Refused when set: negative gains, L < 0, negative weights (declared min 0).
+    for (name, value) in [("Gamma[1]", -1.0), ("L", -0.1), ("qAccel", -1.0), ("m0", -1.0), ("rho", -1.0), ("delta", -1.0)] {
+        let c = instantiate(&format!("bad-set-{name}"));
+        assert_eq!(c.set(name, value), fmi2Error, "{name} = {value} accepted");
+        assert!(c.err().contains(&format!("\"{name}\" = {value}")), "{}", c.err());
+    }
+    let c = instantiate("bad-law");
+    assert_eq!(c.set_int("forceLaw", 3), fmi2Error);
+    assert_eq!(c.set_int("voltageLaw", 4), fmi2Error);
+}
+
+#[test]
+fn the_design_follows_the_parameters_set_before_initialization() {
+    let a = instantiate("design-default");
+    assert_eq!(a.init(), fmi2OK, "{}", a.err());
+    let g_default = a.get("gamma_min");
+    assert!(g_default > 1.0 && (a.get("gamma_used") / g_default - 1.2).abs() < 1e-12);
+    let b = instantiate("design-stiffer");
+    assert_eq!(b.set("k[1]", 2.0 * 0.89e3), fmi2OK);
+    assert_eq!(b.init(), fmi2OK);
+    assert!((b.get("gamma_min") - g_default).abs() > 1e-3 * g_default, "a changed design model must change gamma_min");
+    let l = instantiate("design-lqr");
+    assert_eq!(l.set_int("forceLaw", 2), fmi2OK);
+    assert_eq!(l.init(), fmi2OK);
+    assert_eq!(l.get("gamma_min"), 0.0, "no H-infinity design for LQR");
+}
+
+#[test]
+fn outputs_feed_through_from_the_inputs_set_at_the_same_point() {
+    let c = instantiate("feedthrough");
+    assert_eq!(c.set("rho", 0.1), fmi2OK);
+    assert_eq!(c.init(), fmi2OK);
+    assert_eq!(c.get("f_d"), 0.0);
+    c.set_state(&c.input_vrs(), 100);
+    let f_d = c.get("f_d");
+    assert!(f_d != 0.0, "f_d must follow x, xd at once");
+    assert_eq!(c.set("xd[1]", 0.0), fmi2OK);
+    assert_eq!(c.get("f_d"), 0.0, "f_d = c_d x1' is 0 at x1' = 0");
+    assert_eq!(c.get("f_sa"), 0.0);
+}
+
+#[test]
+fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
+    let c = instantiate("restore");
+    assert_eq!(c.set("rho", 0.1), fmi2OK);
+    assert_eq!(c.init(), fmi2OK);
+    let names = ["v", "f_d", "c_d", "f_hat", "z_hat", "eps", "theta[1]", "theta[3]", "Fc_hat"];
+    let vrs: Vec<u32> = names.iter().map(|n| c.vr(n)).collect();
+    let inputs = c.input_vrs();
+    let run = |from: usize, to: usize| -> Vec<f64> {
+        let mut all = Vec::with_capacity((to - from) * vrs.len());
+        let mut out = vec![0.0; vrs.len()];
+        for k in from..to {
+            c.set_state(&inputs, k);
+            unsafe {
+                assert_eq!(fmi2GetReal(c.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()), fmi2OK);
+                assert_eq!(fmi2DoStep(c.c, k as f64 * 1e-3, 1e-3, 1), fmi2OK);
+            }
+            all.extend_from_slice(&out);
+        }
+        all
+    };
+    run(0, 300);
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(c.c, &mut s) }, fmi2OK);
+    let first = run(300, 800);
+    assert_eq!(unsafe { fmi2SetFMUstate(c.c, s) }, fmi2OK);
+    let before = ALLOCS.with(|a| a.get());
+    let again = run(300, 800);
+    let allocs = ALLOCS.with(|a| a.get()) - before - 2; // the two Vecs of `run` itself
+    assert!(first.iter().zip(&again).all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert!(first.iter().any(|v| *v != 0.0));
+    assert_eq!(allocs, 0, "{allocs} allocations in 500 steps (fmi2SetReal, fmi2GetReal, fmi2DoStep)");
+    unsafe { fmi2FreeFMUstate(c.c, &mut s) };
+}
