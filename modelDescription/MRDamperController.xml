@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{f6e89e32-9adf-ab89-edd1-872c5dfec879}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{9c13e1db-eb9a-f4cc-d96c-415e5fe71cf1}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -120,7 +120,7 @@
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="rho" valueReference="19" description="Constant input weight W2 = rho of the H-infinity design; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 21 -->
     <ScalarVariable name="wc" valueReference="20" description="Cutoff of the low-pass weight W1(s) = wc/(s + wc) on the floor accelerations; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
@@ -144,7 +144,7 @@
     </ScalarVariable>
     <!-- index 26 -->
     <ScalarVariable name="rForce" valueReference="25" description="LQR cost: weight [1/N2] on the squared force; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.001"/>
+      <Real min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="sigma1" valueReference="26" description="Known LuGre sigma1 of the damper (assumption i); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{f8b925a2-0ed1-2636-9cf9-30426875a65d}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{7b7dc1b9-25d6-f580-4bed-7659d381c51d}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -192,7 +192,7 @@
     </ScalarVariable>
     <!-- index 38 -->
     <ScalarVariable name="rho" valueReference="37" description="Constant input weight W2 = rho of the H-infinity design; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+      <Real min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 39 -->
     <ScalarVariable name="wc" valueReference="38" description="Cutoff of the low-pass weight W1(s) = wc/(s + wc) on the floor accelerations; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
@@ -216,7 +216,7 @@
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="rForce" valueReference="43" description="LQR cost: weight [1/N2] on the squared force; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.001"/>
+      <Real min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="sigma1" valueReference="44" description="Known LuGre sigma1 of the damper (assumption i); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">

@@ -2,6 +2,9 @@
 //! FMU in closed loop; [`run_plant`] drives the plant alone and writes every output to CSV.
 
 pub mod cosim;
+pub mod motion;
+pub mod report;
+pub mod study;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};

@@ -67,18 +67,19 @@
 //!
 //! # Defaults (and why)
 //!
-//! - `rho` = 1: the paper's "weight on the control input is set at one". In SI units the law is
-//!   then gentle: for the 4-story model under 1 m/s^2 RMS band-limited (0-20 Hz) ground
-//!   acceleration, evaluated along the uncontrolled response, c_d is about 0.9 N s/m RMS and f_d about 0.2 N RMS (10-story:
-//!   2.5 N s/m, 0.8 N), small next to the paper's damper (about 9 N passive-off at those
-//!   velocities). f_d scales with 1/rho^2, so rho is the knob to tune (SPEC: "default to be
-//!   tuned").
+//! - `rho` = 0.1, from the tuning study (`cosim tune`, docs/tuning.md). With the paper's rho = 1
+//!   in SI units the law is gentle: for the 4-story model under 1 m/s^2 RMS band-limited (0-20 Hz)
+//!   ground acceleration, along the uncontrolled response, f_d is about 0.2 N RMS, far below the
+//!   paper's damper at 0 V (about 4-9 N), so the voltage law never acts. f_d scales with 1/rho^2;
+//!   at 0.1 it reaches the damper's range, and smaller rho only adds force (smaller isolator
+//!   drift, larger floor accelerations).
 //! - `m0` = 0: the paper calls m0 "an arbitrary positive scalar" and gives no value; 0 keeps
 //!   the plain bilinear law and leaves the amplitude-dependent gain of (29)-(30) opt-in.
 //! - `wc` = 20 Hz (paper IV.D), `gammaFactor` = 1.2 (clearly above gamma_min, where P is well
 //!   conditioned, yet close enough to keep the H-infinity character), `gamma` = 0 (automatic),
 //!   `epsRel` = 1e-6 (see above).
-//! - LQR: `qAccel` = 1, `qDrift` = 0, `qVel` = 0, `rForce` = 1e-3: weight the absolute
+//! - LQR: `qAccel` = 1, `qDrift` = 0, `qVel` = 0, `rForce` = 0.1 (from the tuning study: the
+//!   lowest mean floor acceleration of cases (f) and (g) among 1e-3, 1e-2, 0.1): weight the absolute
 //!   accelerations of all floors (the clipped-optimal design of Dyke et al. 1996 weights
 //!   accelerations too); no state regularization is needed because A_p is Hurwitz (so the CARE
 //!   has a stabilizing solution for any Q >= 0). With rForce = 1e-3 the LQR force along the same
@@ -159,7 +160,8 @@ impl From<InvalidParameter> for HinfError {
 /// parameter names (SPEC 3).
 #[derive(Clone, Debug, PartialEq)]
 pub struct HinfWeights {
-    /// `rho`: constant input weight W2 (> 0). Default 1, the paper's "set at one".
+    /// `rho`: constant input weight W2 (> 0). Default 0.1 (tuning study; the paper's 1 gives
+    /// forces far below the damper's 0-V force).
     pub rho: f64,
     /// `m0`: the nonlinear-weight constant of eqs. (29)-(30) (>= 0) [s^4/m^2, since C11 x_s is
     /// a filtered acceleration]. 0 gives the plain bilinear law c_d = -(1/rho^2) b2^T P x_s.
@@ -177,7 +179,7 @@ pub struct HinfWeights {
 impl Default for HinfWeights {
     fn default() -> Self {
         HinfWeights {
-            rho: 1.0,
+            rho: 0.1,
             m0: 0.0,
             wc_hz: 20.0,
             gamma_factor: 1.2,
@@ -641,7 +643,7 @@ impl Default for LqrWeights {
             q_accel: 1.0,
             q_drift: 0.0,
             q_vel: 0.0,
-            r_force: 1e-3,
+            r_force: 0.1,
         }
     }
 }

@@ -1,0 +1,229 @@
+//! The study of SPEC section 5: ten cases on one ground motion, each configured only through FMU
+//! parameters and connections, and the metrics of every case with their ratio to case (b).
+
+use crate::cosim::{standard_connections, ClosedLoop, Fmu, Record, Value};
+use std::path::PathBuf;
+
+/// The cases of SPEC section 5.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Case {
+    A,
+    B,
+    C,
+    D,
+    E,
+    F,
+    G,
+    H,
+    I,
+    J,
+}
+
+pub const ALL_CASES: [Case; 10] = [Case::A, Case::B, Case::C, Case::D, Case::E, Case::F, Case::G, Case::H, Case::I, Case::J];
+
+/// How a case is set up: plant parameters, controller parameters, and which controller output
+/// drives the plant (`v` into the damper, or `f_d` / `f_sa` into the ideal actuator `f_act`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CaseSetup {
+    pub plant: Vec<(&'static str, Value)>,
+    pub controller: Vec<(&'static str, Value)>,
+    pub ideal_output: Option<&'static str>,
+}
+
+impl Case {
+    pub fn letter(self) -> char {
+        (b'a' + ALL_CASES.iter().position(|c| *c == self).unwrap() as u8) as char
+    }
+
+    pub fn from_letter(l: char) -> Option<Case> {
+        ALL_CASES.iter().copied().find(|c| c.letter() == l.to_ascii_lowercase())
+    }
+
+    pub fn label(self) -> &'static str {
+        match self {
+            Case::A => "fixed base, no damper",
+            Case::B => "isolation, no damper",
+            Case::C => "passive-off (v = 0)",
+            Case::D => "bilinear Hinf + adaptive inverse (proposed)",
+            Case::E => "passive-on (v = vMax)",
+            Case::F => "clipped-optimal (LQR + clipped on-off)",
+            Case::G => "LQR + adaptive inverse",
+            Case::H => "bilinear Hinf + fixed inverse",
+            Case::I => "ideal active (f = f_d)",
+            Case::J => "ideal semi-active (f = f_sa)",
+        }
+    }
+
+    /// FMU parameters and connections of the case (`v_max` is the controller's vMax).
+    pub fn setup(self, v_max: f64) -> CaseSetup {
+        use Value::*;
+        let damper = |d: i32| vec![("damperModel", Integer(d)), ("isolationLocked", Boolean(false))];
+        let laws = |f: i32, v: i32| vec![("forceLaw", Integer(f)), ("voltageLaw", Integer(v))];
+        let (plant, controller, ideal_output) = match self {
+            Case::A => (vec![("damperModel", Integer(0)), ("isolationLocked", Boolean(true))], laws(0, 0), None),
+            Case::B => (damper(0), laws(0, 0), None),
+            Case::C => (damper(1), [laws(0, 0), vec![("vConst", Real(0.0))]].concat(), None),
+            Case::D => (damper(1), laws(1, 1), None),
+            Case::E => (damper(1), [laws(0, 0), vec![("vConst", Real(v_max))]].concat(), None),
+            Case::F => (damper(1), laws(2, 3), None),
+            Case::G => (damper(1), laws(2, 1), None),
+            Case::H => (damper(1), laws(1, 2), None),
+            Case::I => (damper(0), laws(1, 1), Some("f_d")),
+            Case::J => (damper(0), laws(1, 1), Some("f_sa")),
+        };
+        CaseSetup { plant, controller, ideal_output }
+    }
+}
+
+/// What every case shares.
+#[derive(Clone, Debug)]
+pub struct StudyConfig {
+    pub plant_fmu: PathBuf,
+    pub controller_fmu: PathBuf,
+    pub stories: usize,
+    /// Ground acceleration at the communication points [m/s2].
+    pub ag: Vec<f64>,
+    /// Communication step [s].
+    pub h: f64,
+    /// Extra plant parameters for every case (applied before the case's own).
+    pub plant_parameters: Vec<(String, Value)>,
+    /// Extra controller parameters for every case (design weights, gains, ...).
+    pub controller_parameters: Vec<(String, Value)>,
+    /// The controller's vMax (passive-on uses it).
+    pub v_max: f64,
+}
+
+/// The SPEC section 5 figures of one case.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Metrics {
+    pub rms_accel: Vec<f64>,
+    pub peak_accel: Vec<f64>,
+    pub peak_x1: f64,
+    pub rms_x1: f64,
+    pub peak_drift: f64,
+    pub peak_base_shear: f64,
+    /// Of the force applied at the isolation layer over each step (damper force, or actuator
+    /// force for (i)/(j)).
+    pub rms_force: f64,
+    pub peak_force: f64,
+    /// RMS(f - f_d) / RMS(f_d); NaN-free: 0 when f_d is identically 0.
+    pub tracking_error: f64,
+    /// sum f_sa^2 / sum f_d^2: the share of the desired force's energy that is dissipative.
+    pub dissipative_share: f64,
+}
+
+fn rms(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        return 0.0;
+    }
+    (x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64).sqrt()
+}
+
+fn peak(x: &[f64]) -> f64 {
+    x.iter().fold(0.0, |m, v| m.max(v.abs()))
+}
+
+impl Metrics {
+    pub fn from_record(r: &Record, n: usize) -> Metrics {
+        let col = |name: &str| r.column(name).unwrap_or_else(|| panic!("record lacks {name}"));
+        let a: Vec<Vec<f64>> = (1..=n).map(|i| col(&format!("plant.a[{i}]"))).collect();
+        let x1 = col("plant.x[1]");
+        let drift_peak = (1..=n).map(|i| peak(&col(&format!("plant.drift[{i}]")))).fold(0.0, f64::max);
+        let f_damper = col("plant.f");
+        let f_act = col("plant.f_act");
+        let f_d = col("ctrl.f_d");
+        let f_sa = col("ctrl.f_sa");
+        // The force applied over [t_k, t_k+1]: the actuator input set at t_k plus the damper force
+        // sampled at t_k+1 (the sensor sample taken with the voltage v_k chosen at t_k for f_d(t_k)).
+        let f: Vec<f64> = f_act.iter().zip(f_damper.iter().skip(1)).map(|(a, d)| a + d).collect();
+        let err: Vec<f64> = f.iter().zip(&f_d).map(|(f, d)| f - d).collect();
+        let rms_fd = rms(&f_d);
+        let sum_sq = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
+        Metrics {
+            rms_accel: a.iter().map(|v| rms(v)).collect(),
+            peak_accel: a.iter().map(|v| peak(v)).collect(),
+            peak_x1: peak(&x1),
+            rms_x1: rms(&x1),
+            peak_drift: drift_peak,
+            peak_base_shear: peak(&col("plant.base_shear")),
+            rms_force: rms(&f),
+            peak_force: peak(&f),
+            tracking_error: if rms_fd > 0.0 { rms(&err) / rms_fd } else { 0.0 },
+            dissipative_share: if rms_fd > 0.0 { sum_sq(&f_sa) / sum_sq(&f_d) } else { 0.0 },
+        }
+    }
+
+    /// (name, value) of every scalar figure, for tables and files.
+    pub fn figures(&self) -> Vec<(String, f64)> {
+        let mut v = Vec::new();
+        for (i, x) in self.rms_accel.iter().enumerate() {
+            v.push((format!("rms_a{}", i + 1), *x));
+        }
+        for (i, x) in self.peak_accel.iter().enumerate() {
+            v.push((format!("peak_a{}", i + 1), *x));
+        }
+        v.extend([
+            ("peak_x1".to_string(), self.peak_x1),
+            ("rms_x1".into(), self.rms_x1),
+            ("peak_drift".into(), self.peak_drift),
+            ("peak_base_shear".into(), self.peak_base_shear),
+            ("rms_force".into(), self.rms_force),
+            ("peak_force".into(), self.peak_force),
+            ("tracking_error".into(), self.tracking_error),
+            ("dissipative_share".into(), self.dissipative_share),
+        ]);
+        v
+    }
+}
+
+/// The plant and controller variables every case records.
+pub fn recorded(n: usize) -> (Vec<String>, Vec<String>) {
+    let mut p: Vec<String> = Vec::new();
+    for s in ["x", "xd", "a", "drift"] {
+        p.extend((1..=n).map(|i| format!("{s}[{i}]")));
+    }
+    p.extend(["f", "z", "base_shear", "v", "f_act"].map(String::from));
+    let c = ["v", "f_d", "c_d", "f_sa", "f_hat", "eps", "sigma0a_hat", "sigma2a_hat", "Fc_hat"].map(String::from).to_vec();
+    (p, c)
+}
+
+/// Run one case; returns the full record and its metrics.
+pub fn run_case(cfg: &StudyConfig, case: Case) -> Result<(Record, Metrics), String> {
+    let setup = case.setup(cfg.v_max);
+    let mut plant = Fmu::load(&format!("plant({})", case.letter()), &cfg.plant_fmu)?;
+    let mut ctrl = Fmu::load(&format!("controller({})", case.letter()), &cfg.controller_fmu)?;
+    for (name, v) in &cfg.plant_parameters {
+        plant.set_parameter(name, *v)?;
+    }
+    for (name, v) in &setup.plant {
+        plant.set_parameter(name, *v)?;
+    }
+    for (name, v) in &cfg.controller_parameters {
+        ctrl.set_parameter(name, *v)?;
+    }
+    for (name, v) in &setup.controller {
+        ctrl.set_parameter(name, *v)?;
+    }
+    let (to_ctrl, to_plant) = standard_connections(cfg.stories, setup.ideal_output);
+    let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)?;
+    let (p, c) = recorded(cfg.stories);
+    let pr: Vec<&str> = p.iter().map(String::as_str).collect();
+    let cr: Vec<&str> = c.iter().map(String::as_str).collect();
+    let rec = lp.run(&cfg.ag, cfg.h, &pr, &cr, 1).map_err(|e| format!("case ({}): {e}", case.letter()))?;
+    let m = Metrics::from_record(&rec, cfg.stories);
+    Ok((rec, m))
+}
+
+/// Run `cases` on up to `threads` threads (each case loads its own FMU instances).
+pub fn run_cases(cfg: &StudyConfig, cases: &[Case], threads: usize) -> Vec<(Case, Result<(Record, Metrics), String>)> {
+    let threads = threads.max(1);
+    let mut out: Vec<(Case, Result<(Record, Metrics), String>)> = Vec::new();
+    for chunk in cases.chunks(threads) {
+        let results: Vec<_> = std::thread::scope(|s| {
+            let hs: Vec<_> = chunk.iter().map(|&c| (c, s.spawn(move || run_case(cfg, c)))).collect();
+            hs.into_iter().map(|(c, h)| (c, h.join().unwrap_or_else(|_| Err(format!("case ({}) panicked", c.letter()))))).collect()
+        });
+        out.extend(results);
+    }
+    out
+}
