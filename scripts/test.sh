@@ -4,8 +4,9 @@
 #   2. pack the FMUs (target/fmu/*.fmu)
 #   3. cargo test for the workspace: physics, export layer through the C API, packed FMUs
 #      loaded by the `fmi` crate and compared bit for bit, committed model descriptions current
-#   4. pytest: fmpy validate + fmutool -check on every FMU, fmpy simulate, the FMUs against an
-#      independent SciPy reference
+#   4. the release-only identification tests (one hour of simulated time)
+#   5. pytest: fmpy validate + fmutool -check on every FMU, fmpy simulate, the FMUs against an
+#      independent SciPy reference, the controller design against SciPy/python-control
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -20,6 +21,9 @@ echo "== cargo test"
 cargo test --workspace --quiet 2>&1 | tee target/cargo-test.log | grep -vE '^(running 0 tests|test result: ok\. 0 passed.*)$' | grep -v '^$'
 rust_passed=$(grep -oE 'test result: ok\. [0-9]+ passed' target/cargo-test.log | awk '{s+=$4} END {print s+0}')
 echo "cargo test: $rust_passed passed"
+
+echo "== release-only tests (the one-hour identification run is too slow in a debug build)"
+cargo test --release --quiet -p semiactive --test identification 2>&1 | tee target/cargo-test-release.log | grep -E '^test result'
 
 echo "== pytest"
 "$PY" -m pytest -q tests/python

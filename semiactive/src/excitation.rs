@@ -48,12 +48,24 @@ impl BandLimitedRandom {
             .collect();
         // Each unit-amplitude cosine has mean square 1/2 over whole periods.
         let amp = self.rms * (2.0 / count as f64).sqrt();
-        (0..n)
-            .map(|i| {
+        // Rotate each component's phasor by w dt per sample (one complex multiply instead of a
+        // cosine), re-seeding the phasors exactly every 1000 samples so rounding cannot drift.
+        let rot: Vec<(f64, f64)> = comps.iter().map(|(w, _)| ((w * self.dt).cos(), (w * self.dt).sin())).collect();
+        let mut z: Vec<(f64, f64)> = vec![(0.0, 0.0); count];
+        let mut out = Vec::with_capacity(n);
+        for i in 0..n {
+            if i % 1000 == 0 {
                 let t = i as f64 * self.dt;
-                amp * comps.iter().map(|(w, p)| (w * t + p).cos()).sum::<f64>()
-            })
-            .collect()
+                for (zj, (w, p)) in z.iter_mut().zip(&comps) {
+                    *zj = ((w * t + p).cos(), (w * t + p).sin());
+                }
+            }
+            out.push(amp * z.iter().map(|c| c.0).sum::<f64>());
+            for (zj, r) in z.iter_mut().zip(&rot) {
+                *zj = (zj.0 * r.0 - zj.1 * r.1, zj.0 * r.1 + zj.1 * r.0);
+            }
+        }
+        out
     }
 }
 

@@ -185,7 +185,7 @@ impl Model for IsolatedStructure {
         };
         if let Err(e) = r.plant.step(&inputs, h) {
             return StepOutcome::Discard(format!(
-                "{e} (inputs ag = {}, v = {}, f_act = {})",
+                "{e} (inputs ag = {:?}, v = {:?}, f_act = {:?})",
                 inputs.ag, inputs.v, inputs.f_act
             ));
         }
