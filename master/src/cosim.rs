@@ -63,15 +63,19 @@ pub struct Fmu {
     vars: HashMap<String, VarInfo>,
 }
 
+/// An error of an FMI call, with what the FMU logged about it.
 fn fmi_err(fmu: &str, what: &str, t: Option<f64>, e: impl std::fmt::Display) -> String {
+    let said = crate::fmulog::take(fmu);
+    let said = if said.is_empty() { String::new() } else { format!("; the FMU said: {}", said.join(" | ")) };
     match t {
-        Some(t) => format!("{fmu}: {what} failed at t = {t}: {e}"),
-        None => format!("{fmu}: {what} failed: {e}"),
+        Some(t) => format!("{fmu}: {what} failed at t = {t}: {e}{said}"),
+        None => format!("{fmu}: {what} failed: {e}{said}"),
     }
 }
 
 impl Fmu {
     pub fn load(name: &str, path: &Path) -> Result<Fmu, String> {
+        crate::fmulog::init();
         if !path.exists() {
             return Err(format!("{name}: FMU file {} does not exist", path.display()));
         }
@@ -229,14 +233,36 @@ impl ClosedLoop {
     }
 
     /// Run from t = 0 over the samples of `ag` (step h), recording `plant_rec` and `ctrl_rec`
-    /// (output names) at every `decimation`-th communication point.
+    /// (output names) at every `decimation`-th communication point. The FMUs are terminated and
+    /// freed however the run ends.
     pub fn run(&mut self, ag: &[f64], h: f64, plant_rec: &[&str], ctrl_rec: &[&str], decimation: usize) -> Result<Record, String> {
+        let (rec, err) = self.run_keeping_partial(ag, h, plant_rec, ctrl_rec, decimation)?;
+        match err {
+            None => Ok(rec),
+            Some(e) => Err(e),
+        }
+    }
+
+    /// Like [`ClosedLoop::run`], but a failure during the run (any FMU status worse than warning)
+    /// returns the rows recorded up to it together with the error. `Err` only for a failure before
+    /// the first step (a variable that does not exist, a failed initialization).
+    pub fn run_keeping_partial(
+        &mut self,
+        ag: &[f64],
+        h: f64,
+        plant_rec: &[&str],
+        ctrl_rec: &[&str],
+        decimation: usize,
+    ) -> Result<(Record, Option<String>), String> {
         let any = [Causality::Output, Causality::Input, Causality::Parameter, Causality::CalculatedParameter];
         let p_vrs: Vec<u32> = plant_rec.iter().map(|n| self.plant.real_vr(n, &any)).collect::<Result<_, _>>()?;
         let c_vrs: Vec<u32> = ctrl_rec.iter().map(|n| self.controller.real_vr(n, &any)).collect::<Result<_, _>>()?;
         let mut rec = Record { columns: std::iter::once("time".to_string()).chain(std::iter::once("ag".into())).chain(plant_rec.iter().map(|s| format!("plant.{s}"))).chain(ctrl_rec.iter().map(|s| format!("ctrl.{s}"))).collect(), rows: vec![] };
-        self.plant.initialize(0.0)?;
-        self.controller.initialize(0.0)?;
+        if let Err(e) = self.plant.initialize(0.0).and_then(|_| self.controller.initialize(0.0)) {
+            self.plant.terminate();
+            self.controller.terminate();
+            return Err(e);
+        }
         let mut pv = vec![0.0; p_vrs.len()];
         let mut cv = vec![0.0; c_vrs.len()];
         let decimation = decimation.max(1);
@@ -271,6 +297,6 @@ impl ClosedLoop {
         })();
         self.plant.terminate();
         self.controller.terminate();
-        result.map(|_| rec)
+        Ok((rec, result.err()))
     }
 }

@@ -2,6 +2,7 @@
 //! FMU in closed loop; [`run_plant`] drives the plant alone and writes every output to CSV.
 
 pub mod cosim;
+pub mod fmulog;
 pub mod motion;
 pub mod report;
 pub mod study;

@@ -4,7 +4,7 @@ use clap::{Args, Parser, Subcommand};
 use master::cosim::Value;
 use master::motion::{self, MotionRequest};
 use master::report;
-use master::study::{run_cases, Case, StudyConfig};
+use master::study::{run_case_keeping_partial, run_cases, run_cases_with, Case, StudyConfig};
 use semiactive::excitation::BandLimitedRandom;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -181,15 +181,19 @@ fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimat
     let cfg = study_config(&fmus, m.ag, motion.step)?;
     std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let t0 = std::time::Instant::now();
-    let results = run_cases(&cfg, &cases, threads());
+    let results = run_cases_with(&cfg, &cases, threads(), run_case_keeping_partial);
     let elapsed = t0.elapsed().as_secs_f64();
     let mut ok = Vec::new();
     let mut failed = Vec::new();
     for (case, r) in results {
         match r {
-            Ok((rec, metrics)) => {
-                report::write_record_csv(&out.join(format!("case_{}.csv", case.letter())), &rec, decimation)?;
-                ok.push((case, metrics));
+            Ok(o) => {
+                let path = out.join(format!("case_{}.csv", case.letter()));
+                report::write_record_csv(&path, &o.record, decimation)?;
+                match o.error {
+                    None => ok.push((case, o.metrics)),
+                    Some(e) => failed.push(format!("{e}\n  (the {} rows recorded before the failure are in {})", o.record.rows.len(), path.display())),
+                }
             }
             Err(e) => failed.push(e),
         }

@@ -8,29 +8,34 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
 
-/// Rows of the table: the case, then its figures; `ratio` divides by case (b)'s.
+/// The terminal table: one row per case, the RMS acceleration of every floor and the scalar
+/// figures (peak accelerations are in the CSV and JSON files); `ratio` divides by case (b)'s.
 pub fn table(results: &[(Case, Metrics)], ratio: bool) -> String {
-    let base = results.iter().find(|(c, _)| *c == Case::B).map(|(_, m)| m.figures());
+    let shown = |m: &Metrics| -> Vec<(String, f64)> { m.figures().into_iter().filter(|(n, _)| !n.starts_with("peak_a")).collect() };
+    let base = results.iter().find(|(c, _)| *c == Case::B).map(|(_, m)| shown(m));
     let Some((_, first)) = results.first() else { return String::new() };
-    let names: Vec<String> = first.figures().into_iter().map(|(n, _)| n).collect();
+    let names: Vec<String> = shown(first).into_iter().map(|(n, _)| n).collect();
     let mut s = String::new();
-    let _ = write!(s, "{:<4}{:<44}", "case", "");
+    let _ = write!(s, "{:<47}", "case");
     for n in &names {
-        let _ = write!(s, "{:>16}", n);
+        let short = n.replace("tracking_error", "track_err").replace("dissipative_share", "dissip").replace("peak_base_shear", "peak_shear");
+        let _ = write!(s, "{:>11}", short);
     }
     s.push('\n');
     for (case, m) in results {
-        let _ = write!(s, "({}) {:<44}", case.letter(), case.label());
-        for (j, (_, v)) in m.figures().into_iter().enumerate() {
-            let shown = match (&base, ratio) {
+        let _ = write!(s, "({}) {:<43}", case.letter(), case.label());
+        for (j, (_, v)) in shown(m).into_iter().enumerate() {
+            let x = match (&base, ratio) {
                 (Some(b), true) if b[j].1 != 0.0 => v / b[j].1,
                 (_, true) => f64::NAN,
                 _ => v,
             };
-            if shown.is_nan() {
-                let _ = write!(s, "{:>16}", "-");
+            if x.is_nan() {
+                let _ = write!(s, "{:>11}", "-");
+            } else if ratio {
+                let _ = write!(s, "{:>11.4}", x);
             } else {
-                let _ = write!(s, "{:>16.4e}", shown);
+                let _ = write!(s, "{:>11.3e}", x);
             }
         }
         s.push('\n');
@@ -84,14 +89,24 @@ pub fn write_summary_json(path: &Path, motion: &str, extra: &[(String, String)],
     std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
+/// A trajectory CSV: header row, then one row per kept communication point. Numbers are written
+/// in the shortest form that reads back to the same f64 (ryu: the std formatter is 4x slower, and
+/// a 60 s study writes 30 million numbers).
 pub fn write_record_csv(path: &Path, rec: &Record, decimation: usize) -> Result<(), String> {
     let f = std::fs::File::create(path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
-    let mut w = std::io::BufWriter::new(f);
+    let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
     let io = |e: std::io::Error| format!("writing {}: {e}", path.display());
     writeln!(w, "{}", rec.columns.join(",")).map_err(io)?;
+    let mut buf = ryu::Buffer::new();
     for row in rec.rows.iter().step_by(decimation.max(1)) {
-        let line: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
-        writeln!(w, "{}", line.join(",")).map_err(io)?;
+        for (j, v) in row.iter().enumerate() {
+            if j > 0 {
+                w.write_all(b",").map_err(io)?;
+            }
+            let text = if v.is_finite() { buf.format_finite(*v) } else if v.is_nan() { "nan" } else if *v > 0.0 { "inf" } else { "-inf" };
+            w.write_all(text.as_bytes()).map_err(io)?;
+        }
+        w.write_all(b"\n").map_err(io)?;
     }
     w.flush().map_err(io)
 }

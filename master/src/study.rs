@@ -187,8 +187,25 @@ pub fn recorded(n: usize) -> (Vec<String>, Vec<String>) {
     (p, c)
 }
 
+/// One case's run: the record (complete, or up to a failure), its metrics, and the failure.
+#[derive(Clone, Debug)]
+pub struct CaseOutcome {
+    pub record: Record,
+    pub metrics: Metrics,
+    pub error: Option<String>,
+}
+
 /// Run one case; returns the full record and its metrics.
 pub fn run_case(cfg: &StudyConfig, case: Case) -> Result<(Record, Metrics), String> {
+    let o = run_case_keeping_partial(cfg, case)?;
+    match o.error {
+        None => Ok((o.record, o.metrics)),
+        Some(e) => Err(e),
+    }
+}
+
+/// Run one case, keeping what was recorded before a failure during the run.
+pub fn run_case_keeping_partial(cfg: &StudyConfig, case: Case) -> Result<CaseOutcome, String> {
     let setup = case.setup(cfg.v_max);
     let mut plant = Fmu::load(&format!("plant({})", case.letter()), &cfg.plant_fmu)?;
     let mut ctrl = Fmu::load(&format!("controller({})", case.letter()), &cfg.controller_fmu)?;
@@ -209,18 +226,23 @@ pub fn run_case(cfg: &StudyConfig, case: Case) -> Result<(Record, Metrics), Stri
     let (p, c) = recorded(cfg.stories);
     let pr: Vec<&str> = p.iter().map(String::as_str).collect();
     let cr: Vec<&str> = c.iter().map(String::as_str).collect();
-    let rec = lp.run(&cfg.ag, cfg.h, &pr, &cr, 1).map_err(|e| format!("case ({}): {e}", case.letter()))?;
-    let m = Metrics::from_record(&rec, cfg.stories);
-    Ok((rec, m))
+    let (record, error) = lp.run_keeping_partial(&cfg.ag, cfg.h, &pr, &cr, 1).map_err(|e| format!("case ({}): {e}", case.letter()))?;
+    let metrics = Metrics::from_record(&record, cfg.stories);
+    Ok(CaseOutcome { record, metrics, error: error.map(|e| format!("case ({}): {e}", case.letter())) })
 }
 
 /// Run `cases` on up to `threads` threads (each case loads its own FMU instances).
 pub fn run_cases(cfg: &StudyConfig, cases: &[Case], threads: usize) -> Vec<(Case, Result<(Record, Metrics), String>)> {
+    run_cases_with(cfg, cases, threads, run_case)
+}
+
+/// Run `cases` on up to `threads` threads with `run` (e.g. [`run_case_keeping_partial`]).
+pub fn run_cases_with<T: Send>(cfg: &StudyConfig, cases: &[Case], threads: usize, run: fn(&StudyConfig, Case) -> Result<T, String>) -> Vec<(Case, Result<T, String>)> {
     let threads = threads.max(1);
-    let mut out: Vec<(Case, Result<(Record, Metrics), String>)> = Vec::new();
+    let mut out: Vec<(Case, Result<T, String>)> = Vec::new();
     for chunk in cases.chunks(threads) {
         let results: Vec<_> = std::thread::scope(|s| {
-            let hs: Vec<_> = chunk.iter().map(|&c| (c, s.spawn(move || run_case(cfg, c)))).collect();
+            let hs: Vec<_> = chunk.iter().map(|&c| (c, s.spawn(move || run(cfg, c)))).collect();
             hs.into_iter().map(|(c, h)| (c, h.join().unwrap_or_else(|_| Err(format!("case ({}) panicked", c.letter()))))).collect()
         });
         out.extend(results);
