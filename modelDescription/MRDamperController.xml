@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{9c13e1db-eb9a-f4cc-d96c-415e5fe71cf1}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{207676bc-25f1-05d9-d310-43461c2ec053}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -219,154 +219,159 @@
       <Real/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="x[1]" valueReference="44" description="Measured displacement of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="riccati_residual" valueReference="44" description="Normalized residual of the design&apos;s Riccati equation (H-infinity or LQR): ||F(P)|| / (||Q|| + 2 ||A|| ||P|| + ||R|| ||P||^2); 0 for forceLaw = none" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="x[2]" valueReference="45" description="Measured displacement of floor 2 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[1]" valueReference="45" description="Measured displacement of floor 1 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="x[3]" valueReference="46" description="Measured displacement of floor 3 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[2]" valueReference="46" description="Measured displacement of floor 2 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="x[4]" valueReference="47" description="Measured displacement of floor 4 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[3]" valueReference="47" description="Measured displacement of floor 3 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="xd[1]" valueReference="48" description="Measured velocity of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="x[4]" valueReference="48" description="Measured displacement of floor 4 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="xd[2]" valueReference="49" description="Measured velocity of floor 2 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[1]" valueReference="49" description="Measured velocity of floor 1 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="xd[3]" valueReference="50" description="Measured velocity of floor 3 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[2]" valueReference="50" description="Measured velocity of floor 2 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="xd[4]" valueReference="51" description="Measured velocity of floor 4 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[3]" valueReference="51" description="Measured velocity of floor 3 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="f_meas" valueReference="52" description="Measured damper force (sampled with the previous voltage)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="xd[4]" valueReference="52" description="Measured velocity of floor 4 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="v_meas" valueReference="53" description="Measured damper voltage (used by the identifier only when useMeasuredVoltage)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+    <ScalarVariable name="f_meas" valueReference="53" description="Measured damper force (sampled with the previous voltage)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="v" valueReference="54" description="Command voltage for the damper, in [0, vMax]" causality="output" variability="continuous" initial="calculated">
-      <Real unit="V"/>
+    <ScalarVariable name="v_meas" valueReference="54" description="Measured damper voltage (used by the identifier only when useMeasuredVoltage)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="f_d" valueReference="55" description="Desired damper force from the force law" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="v" valueReference="55" description="Command voltage for the damper, in [0, vMax]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="c_d" valueReference="56" description="Desired damping f_d / xd[1] (eq. 2)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/m"/>
-    </ScalarVariable>
-    <!-- index 58 -->
-    <ScalarVariable name="f_sa" valueReference="57" description="Dissipative part of f_d: f_d where f_d xd[1] &gt;= 0, else 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_d" valueReference="56" description="Desired damper force from the force law" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 58 -->
+    <ScalarVariable name="c_d" valueReference="57" description="Desired damping f_d / xd[1] (eq. 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="f_hat" valueReference="58" description="Damper force estimated by the identified LuGre model (eq. 15)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_sa" valueReference="58" description="Dissipative part of f_d: f_d where f_d xd[1] &gt;= 0, else 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="z_hat" valueReference="59" description="Observer estimate of the LuGre internal state (eq. 17)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 61 -->
-    <ScalarVariable name="eps" valueReference="60" description="Identification error f_hat - f_meas (eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_hat" valueReference="59" description="Damper force estimated by the identified LuGre model (eq. 15)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 61 -->
+    <ScalarVariable name="z_hat" valueReference="60" description="Observer estimate of the LuGre internal state (eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="theta[1]" valueReference="61" description="Adapted parameter theta[1] = sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N/m"/>
+    <ScalarVariable name="eps" valueReference="61" description="Identification error f_hat - f_meas (eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="theta[2]" valueReference="62" description="Adapted parameter theta[2] = sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N/(m.V)"/>
-    </ScalarVariable>
-    <!-- index 64 -->
-    <ScalarVariable name="theta[3]" valueReference="63" description="Adapted parameter theta[3] = sigma1 a0 (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/m2"/>
-    </ScalarVariable>
-    <!-- index 65 -->
-    <ScalarVariable name="theta[4]" valueReference="64" description="Adapted parameter theta[4] = sigma1 + sigma2a (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/m"/>
-    </ScalarVariable>
-    <!-- index 66 -->
-    <ScalarVariable name="theta[5]" valueReference="65" description="Adapted parameter theta[5] = sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/(m.V)"/>
-    </ScalarVariable>
-    <!-- index 67 -->
-    <ScalarVariable name="sigma0a_hat" valueReference="66" description="Estimated sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta[1]" valueReference="62" description="Adapted parameter theta[1] = sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <!-- index 68 -->
-    <ScalarVariable name="sigma0b_hat" valueReference="67" description="Estimated sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 64 -->
+    <ScalarVariable name="theta[2]" valueReference="63" description="Adapted parameter theta[2] = sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/(m.V)"/>
     </ScalarVariable>
-    <!-- index 69 -->
-    <ScalarVariable name="sigma2a_hat" valueReference="68" description="Estimated sigma2a = theta[4] - sigma1 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 65 -->
+    <ScalarVariable name="theta[3]" valueReference="64" description="Adapted parameter theta[3] = sigma1 a0 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m2"/>
+    </ScalarVariable>
+    <!-- index 66 -->
+    <ScalarVariable name="theta[4]" valueReference="65" description="Adapted parameter theta[4] = sigma1 + sigma2a (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <!-- index 70 -->
-    <ScalarVariable name="sigma2b_hat" valueReference="69" description="Estimated sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 67 -->
+    <ScalarVariable name="theta[5]" valueReference="66" description="Adapted parameter theta[5] = sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/(m.V)"/>
     </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="sigma0a_hat" valueReference="67" description="Estimated sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="sigma0b_hat" valueReference="68" description="Estimated sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="sigma2a_hat" valueReference="69" description="Estimated sigma2a = theta[4] - sigma1 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="Fc_hat" valueReference="70" description="Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma2b_hat" valueReference="70" description="Estimated sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="Fc_hat" valueReference="71" description="Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="55" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="56" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="57" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="58" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="59" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="60" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="61" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="62" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="63" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="64" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="65" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="66" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="67" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="68" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="69" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="70" dependencies="45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="71" dependencies="45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="56" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="57" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="58" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="59" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="60" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="61" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="62" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="63" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="64" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="65" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="66" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="67" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="68" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="69" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="70" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="71" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="72" dependencies="46 47 48 49 50 51 52 53 54 55"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 45 46 47 48 49 50 51 52 53 54"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{7b7dc1b9-25d6-f580-4bed-7659d381c51d}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{47cafbae-2e3c-c5c8-55c8-0305e2dc26b7}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -291,202 +291,207 @@
       <Real/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="x[1]" valueReference="62" description="Measured displacement of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+    <ScalarVariable name="riccati_residual" valueReference="62" description="Normalized residual of the design&apos;s Riccati equation (H-infinity or LQR): ||F(P)|| / (||Q|| + 2 ||A|| ||P|| + ||R|| ||P||^2); 0 for forceLaw = none" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="x[2]" valueReference="63" description="Measured displacement of floor 2 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[1]" valueReference="63" description="Measured displacement of floor 1 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="x[3]" valueReference="64" description="Measured displacement of floor 3 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[2]" valueReference="64" description="Measured displacement of floor 2 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="x[4]" valueReference="65" description="Measured displacement of floor 4 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[3]" valueReference="65" description="Measured displacement of floor 3 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="x[5]" valueReference="66" description="Measured displacement of floor 5 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[4]" valueReference="66" description="Measured displacement of floor 4 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="x[6]" valueReference="67" description="Measured displacement of floor 6 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[5]" valueReference="67" description="Measured displacement of floor 5 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="x[7]" valueReference="68" description="Measured displacement of floor 7 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[6]" valueReference="68" description="Measured displacement of floor 6 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="x[8]" valueReference="69" description="Measured displacement of floor 8 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[7]" valueReference="69" description="Measured displacement of floor 7 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="x[9]" valueReference="70" description="Measured displacement of floor 9 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[8]" valueReference="70" description="Measured displacement of floor 8 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
-    <ScalarVariable name="x[10]" valueReference="71" description="Measured displacement of floor 10 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="x[9]" valueReference="71" description="Measured displacement of floor 9 relative to the ground" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="xd[1]" valueReference="72" description="Measured velocity of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+    <ScalarVariable name="x[10]" valueReference="72" description="Measured displacement of floor 10 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="xd[2]" valueReference="73" description="Measured velocity of floor 2 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[1]" valueReference="73" description="Measured velocity of floor 1 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="xd[3]" valueReference="74" description="Measured velocity of floor 3 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[2]" valueReference="74" description="Measured velocity of floor 2 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="xd[4]" valueReference="75" description="Measured velocity of floor 4 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[3]" valueReference="75" description="Measured velocity of floor 3 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="xd[5]" valueReference="76" description="Measured velocity of floor 5 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[4]" valueReference="76" description="Measured velocity of floor 4 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="xd[6]" valueReference="77" description="Measured velocity of floor 6 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[5]" valueReference="77" description="Measured velocity of floor 5 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="xd[7]" valueReference="78" description="Measured velocity of floor 7 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[6]" valueReference="78" description="Measured velocity of floor 6 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="xd[8]" valueReference="79" description="Measured velocity of floor 8 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[7]" valueReference="79" description="Measured velocity of floor 7 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="xd[9]" valueReference="80" description="Measured velocity of floor 9 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[8]" valueReference="80" description="Measured velocity of floor 8 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="xd[10]" valueReference="81" description="Measured velocity of floor 10 relative to the ground" causality="input" variability="continuous">
+    <ScalarVariable name="xd[9]" valueReference="81" description="Measured velocity of floor 9 relative to the ground" causality="input" variability="continuous">
       <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="f_meas" valueReference="82" description="Measured damper force (sampled with the previous voltage)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+    <ScalarVariable name="xd[10]" valueReference="82" description="Measured velocity of floor 10 relative to the ground" causality="input" variability="continuous">
+      <Real unit="m/s" start="0"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="v_meas" valueReference="83" description="Measured damper voltage (used by the identifier only when useMeasuredVoltage)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+    <ScalarVariable name="f_meas" valueReference="83" description="Measured damper force (sampled with the previous voltage)" causality="input" variability="continuous">
+      <Real unit="N" start="0"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="v" valueReference="84" description="Command voltage for the damper, in [0, vMax]" causality="output" variability="continuous" initial="calculated">
-      <Real unit="V"/>
+    <ScalarVariable name="v_meas" valueReference="84" description="Measured damper voltage (used by the identifier only when useMeasuredVoltage)" causality="input" variability="continuous">
+      <Real unit="V" start="0"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="f_d" valueReference="85" description="Desired damper force from the force law" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+    <ScalarVariable name="v" valueReference="85" description="Command voltage for the damper, in [0, vMax]" causality="output" variability="continuous" initial="calculated">
+      <Real unit="V"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="c_d" valueReference="86" description="Desired damping f_d / xd[1] (eq. 2)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/m"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="f_sa" valueReference="87" description="Dissipative part of f_d: f_d where f_d xd[1] &gt;= 0, else 0" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_d" valueReference="86" description="Desired damper force from the force law" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="c_d" valueReference="87" description="Desired damping f_d / xd[1] (eq. 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="f_hat" valueReference="88" description="Damper force estimated by the identified LuGre model (eq. 15)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_sa" valueReference="88" description="Dissipative part of f_d: f_d where f_d xd[1] &gt;= 0, else 0" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="z_hat" valueReference="89" description="Observer estimate of the LuGre internal state (eq. 17)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="m"/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="eps" valueReference="90" description="Identification error f_hat - f_meas (eq. 16)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="f_hat" valueReference="89" description="Damper force estimated by the identified LuGre model (eq. 15)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="z_hat" valueReference="90" description="Observer estimate of the LuGre internal state (eq. 17)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="theta[1]" valueReference="91" description="Adapted parameter theta[1] = sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N/m"/>
+    <ScalarVariable name="eps" valueReference="91" description="Identification error f_hat - f_meas (eq. 16)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="theta[2]" valueReference="92" description="Adapted parameter theta[2] = sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N/(m.V)"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="theta[3]" valueReference="93" description="Adapted parameter theta[3] = sigma1 a0 (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/m2"/>
-    </ScalarVariable>
-    <!-- index 95 -->
-    <ScalarVariable name="theta[4]" valueReference="94" description="Adapted parameter theta[4] = sigma1 + sigma2a (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/m"/>
-    </ScalarVariable>
-    <!-- index 96 -->
-    <ScalarVariable name="theta[5]" valueReference="95" description="Adapted parameter theta[5] = sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.s/(m.V)"/>
-    </ScalarVariable>
-    <!-- index 97 -->
-    <ScalarVariable name="sigma0a_hat" valueReference="96" description="Estimated sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="theta[1]" valueReference="92" description="Adapted parameter theta[1] = sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/m"/>
     </ScalarVariable>
-    <!-- index 98 -->
-    <ScalarVariable name="sigma0b_hat" valueReference="97" description="Estimated sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 94 -->
+    <ScalarVariable name="theta[2]" valueReference="93" description="Adapted parameter theta[2] = sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N/(m.V)"/>
     </ScalarVariable>
-    <!-- index 99 -->
-    <ScalarVariable name="sigma2a_hat" valueReference="98" description="Estimated sigma2a = theta[4] - sigma1 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 95 -->
+    <ScalarVariable name="theta[3]" valueReference="94" description="Adapted parameter theta[3] = sigma1 a0 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m2"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="theta[4]" valueReference="95" description="Adapted parameter theta[4] = sigma1 + sigma2a (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/m"/>
     </ScalarVariable>
-    <!-- index 100 -->
-    <ScalarVariable name="sigma2b_hat" valueReference="99" description="Estimated sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 97 -->
+    <ScalarVariable name="theta[5]" valueReference="96" description="Adapted parameter theta[5] = sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.s/(m.V)"/>
     </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="sigma0a_hat" valueReference="97" description="Estimated sigma0a (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="sigma0b_hat" valueReference="98" description="Estimated sigma0b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="sigma2a_hat" valueReference="99" description="Estimated sigma2a = theta[4] - sigma1 (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/m"/>
+    </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="Fc_hat" valueReference="100" description="Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="sigma2b_hat" valueReference="100" description="Estimated sigma2b (eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.s/(m.V)"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="Fc_hat" valueReference="101" description="Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="85" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="86" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="87" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="88" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="89" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="90" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="91" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="92" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="93" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="94" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="95" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="96" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="97" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="98" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="99" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="100" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="101" dependencies="63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="86" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="87" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="88" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="89" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="90" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="91" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="92" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="93" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="94" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="95" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="96" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="97" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="98" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="99" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="100" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="101" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="102" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 63 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

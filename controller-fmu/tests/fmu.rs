@@ -143,6 +143,8 @@ fn the_design_follows_the_parameters_set_before_initialization() {
     assert_eq!(a.init(), fmi2OK, "{}", a.err());
     let g_default = a.get("gamma_min");
     assert!(g_default > 1.0 && (a.get("gamma_used") / g_default - 1.2).abs() < 1e-12);
+    let res = a.get("riccati_residual");
+    assert!(res.is_finite() && res < 1e-12, "Riccati residual {res:e}");
     let b = instantiate("design-stiffer");
     assert_eq!(b.set("k[1]", 2.0 * 0.89e3), fmi2OK);
     assert_eq!(b.init(), fmi2OK);
@@ -151,6 +153,7 @@ fn the_design_follows_the_parameters_set_before_initialization() {
     assert_eq!(l.set_int("forceLaw", 2), fmi2OK);
     assert_eq!(l.init(), fmi2OK);
     assert_eq!(l.get("gamma_min"), 0.0, "no H-infinity design for LQR");
+    assert!(l.get("riccati_residual") < 1e-12);
 }
 
 #[test]

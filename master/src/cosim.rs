@@ -173,6 +173,27 @@ impl Connection {
     }
 }
 
+/// Parse `plant.NAME=ctrl.NAME` or `ctrl.NAME=plant.NAME` into a connection of the right
+/// direction: `Ok((true, c))` for plant -> controller, `Ok((false, c))` for controller -> plant.
+pub fn parse_connection(s: &str) -> Result<(bool, Connection), String> {
+    let (from, to) = s.split_once('=').ok_or_else(|| format!("connection \"{s}\" is not FROM=TO (e.g. plant.f=ctrl.f_meas)"))?;
+    let side = |x: &str| -> Result<(bool, String), String> {
+        if let Some(n) = x.strip_prefix("plant.") {
+            Ok((true, n.to_string()))
+        } else if let Some(n) = x.strip_prefix("ctrl.") {
+            Ok((false, n.to_string()))
+        } else {
+            Err(format!("connection \"{s}\": \"{x}\" must start with plant. or ctrl."))
+        }
+    };
+    let (fp, f) = side(from.trim())?;
+    let (tp, t) = side(to.trim())?;
+    if fp == tp {
+        return Err(format!("connection \"{s}\" joins an FMU to itself"));
+    }
+    Ok((fp, Connection { from: f, to: t }))
+}
+
 /// The plant-controller connections of SPEC section 4 for an N-story structure, with the
 /// controller's output `to_plant` ("v", or "f_d" / "f_sa" into `f_act` for the ideal cases).
 pub fn standard_connections(n: usize, ideal: Option<&str>) -> (Vec<Connection>, Vec<Connection>) {
@@ -195,6 +216,8 @@ pub struct ClosedLoop {
     to_plant: (Vec<u32>, Vec<u32>),
     ag_vr: u32,
     buf: Vec<f64>,
+    /// Advanced by one every 1000 communication points, if set.
+    pub progress: Option<indicatif::ProgressBar>,
 }
 
 /// Recorded trajectories: one row per communication point, columns named.
@@ -229,7 +252,7 @@ impl ClosedLoop {
         }
         let ag_vr = plant.real_vr("ag", &inp)?;
         let n = a.0.len().max(b.0.len());
-        Ok(ClosedLoop { plant, controller, to_ctrl: a, to_plant: b, ag_vr, buf: vec![0.0; n] })
+        Ok(ClosedLoop { plant, controller, to_ctrl: a, to_plant: b, ag_vr, buf: vec![0.0; n], progress: None })
     }
 
     /// Run from t = 0 over the samples of `ag` (step h), recording `plant_rec` and `ctrl_rec`
@@ -289,6 +312,11 @@ impl ClosedLoop {
                 }
                 if k + 1 == ag.len() {
                     break;
+                }
+                if k % 1000 == 999 {
+                    if let Some(pb) = &self.progress {
+                        pb.inc(1);
+                    }
                 }
                 self.plant.do_step(t, h)?;
                 self.controller.do_step(t, h)?;

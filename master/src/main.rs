@@ -102,6 +102,27 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         decimation: usize,
     },
+    /// One closed-loop run of a plant and a controller FMU with chosen connections and recorded
+    /// variables: CSV (header row) and a JSON summary
+    Run {
+        #[command(flatten)]
+        motion: MotionArgs,
+        #[command(flatten)]
+        fmus: FmuArgs,
+        /// Connection FROM=TO (repeatable), e.g. plant.f=ctrl.f_meas or ctrl.v=plant.v;
+        /// default: the SPEC section 4 connections
+        #[arg(long = "connect", value_name = "FROM=TO")]
+        connect: Vec<String>,
+        /// Variables to record, e.g. plant.x[1],ctrl.v [default: plant.x[i], plant.a[i], plant.f, ctrl.v, ctrl.f_d]
+        #[arg(long, value_delimiter = ',')]
+        record: Vec<String>,
+        /// Keep every n-th communication point
+        #[arg(long, default_value_t = 1)]
+        decimation: usize,
+        /// Output CSV (the JSON summary goes next to it)
+        #[arg(long, default_value = "out/run.csv")]
+        out: PathBuf,
+    },
     /// Tuning study of the controller defaults: case (d) over a grid of rho, m0 and gammaFactor,
     /// against (b), (c) and (e), on the random excitation and El Centro
     Tune {
@@ -223,6 +244,8 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
     } else {
         eprintln!("cosim tune: El Centro not found (run scripts/python-env.sh); tuning on the random excitation only");
     }
+    let total = motions.len() * (3 + rho.len() * m0.len() * gamma_factor.len() + 2 * r_force.len());
+    let pb = indicatif::ProgressBar::new(total as u64).with_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} closed-loop runs ({eta} left)").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
     let mut csv = String::from("motion,rho,m0,gammaFactor,case,mean_rms_a_ratio_to_b,rms_a_top_ratio_to_b,peak_x1_ratio_to_b,tracking_error,dissipative_share,rms_force\n");
     for (name, ag) in &motions {
         let base = study_config(&fmus, ag.clone(), 1e-3)?;
@@ -240,7 +263,8 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
         println!("{:<32}{:>14}{:>14}{:>14}{:>12}{:>12}{:>12}", "configuration", "mean rms a/b", "rms a_top/b", "peak x1/b", "track err", "dissip.", "rms f [N]");
         let mut line = |label: &str, rho: f64, m0: f64, gf: f64, case: &str, m: &master::study::Metrics| {
             let (s, top, x1) = score(m);
-            println!("{label:<32}{s:>14.4}{top:>14.4}{x1:>14.4}{:>12.4}{:>12.4}{:>12.4}", m.tracking_error, m.dissipative_share, m.rms_force);
+            pb.inc(1);
+            pb.println(format!("{label:<32}{s:>14.4}{top:>14.4}{x1:>14.4}{:>12.4}{:>12.4}{:>12.4}", m.tracking_error, m.dissipative_share, m.rms_force);
             csv.push_str(&format!("{name},{rho},{m0},{gf},{case},{s},{top},{x1},{},{},{}\n", m.tracking_error, m.dissipative_share, m.rms_force));
         };
         for (label, m) in &rows {
@@ -277,10 +301,94 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
         }
         println!();
     }
+    pb.finish_and_clear();
     let path = out.join("tuning.csv");
     std::fs::write(&path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
     println!("tuning table in {}", path.display());
     Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run(motion: MotionArgs, fmus: FmuArgs, connect: Vec<String>, record: Vec<String>, decimation: usize, out: PathBuf) -> Result<(), String> {
+    use master::cosim::{parse_connection, standard_connections, ClosedLoop, Fmu};
+    let unit = motion::parse_unit(&motion.unit)?;
+    let req = MotionRequest { motion: &motion.motion, unit, pga: motion.pga, duration: motion.duration, seed: motion.seed, rms: motion.rms, h: motion.step };
+    let m = motion::load(&req, &repo())?;
+    let (to_ctrl, to_plant) = if connect.is_empty() {
+        standard_connections(fmus.stories, None)
+    } else {
+        let mut a = vec![];
+        let mut b = vec![];
+        for c in &connect {
+            let (p2c, conn) = parse_connection(c)?;
+            if p2c { a.push(conn) } else { b.push(conn) }
+        }
+        (a, b)
+    };
+    let mut plant = Fmu::load("plant", &fmus.plant)?;
+    let mut ctrl = Fmu::load("controller", &fmus.controller)?;
+    for (k, v) in parse_assignments(&fmus.param)? {
+        plant.set_parameter(&k, v)?;
+    }
+    for (k, v) in parse_assignments(&fmus.ctrl)? {
+        ctrl.set_parameter(&k, v)?;
+    }
+    let record = if record.is_empty() {
+        let n = fmus.stories;
+        (1..=n).map(|i| format!("plant.x[{i}]")).chain((1..=n).map(|i| format!("plant.a[{i}]"))).chain(["plant.f", "ctrl.v", "ctrl.f_d"].map(String::from)).collect()
+    } else {
+        record
+    };
+    let mut pr = vec![];
+    let mut cr = vec![];
+    for r in &record {
+        if let Some(n) = r.strip_prefix("plant.") {
+            pr.push(n.to_string());
+        } else if let Some(n) = r.strip_prefix("ctrl.") {
+            cr.push(n.to_string());
+        } else {
+            return Err(format!("recorded variable \"{r}\" must start with plant. or ctrl."));
+        }
+    }
+    let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)?;
+    let steps = m.ag.len() as u64 / 1000;
+    let pb = indicatif::ProgressBar::new(steps).with_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} s of simulated time ({eta} left)").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+    lp.progress = Some(pb.clone());
+    let t0 = std::time::Instant::now();
+    let prs: Vec<&str> = pr.iter().map(String::as_str).collect();
+    let crs: Vec<&str> = cr.iter().map(String::as_str).collect();
+    let (rec, err) = lp.run_keeping_partial(&m.ag, motion.step, &prs, &crs, decimation)?;
+    pb.finish_and_clear();
+    let elapsed = t0.elapsed().as_secs_f64();
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    report::write_record_csv(&out, &rec, 1)?;
+    let json = out.with_extension("json");
+    let mut s = format!("{{\n  \"ground_motion\": \"{}\",\n  \"rows\": {},\n  \"elapsed_s\": {elapsed},\n  \"completed\": {},\n", m.name.replace('"', "'"), rec.rows.len(), err.is_none());
+    if let Some(e) = &err {
+        s.push_str(&format!("  \"error\": \"{}\",\n", e.replace('"', "'")));
+    }
+    s.push_str("  \"columns\": {\n");
+    let cols: Vec<String> = rec
+        .columns
+        .iter()
+        .skip(1)
+        .map(|c| {
+            let v = rec.column(c).unwrap_or_default();
+            let peak = v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
+            let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt();
+            format!("    \"{c}\": {{\"peak\": {peak}, \"rms\": {rms}}}")
+        })
+        .collect();
+    s.push_str(&cols.join(",\n"));
+    s.push_str("\n  }\n}\n");
+    std::fs::write(&json, s).map_err(|e| format!("cannot write {}: {e}", json.display()))?;
+    println!("{} rows in {elapsed:.2} s ({}) written to {} and {}", rec.rows.len(), m.name, out.display(), json.display());
+    match err {
+        None => Ok(()),
+        Some(e) => Err(format!("{e}\n  (the rows recorded before the failure are in {})", out.display())),
+    }
 }
 
 fn main() -> ExitCode {
@@ -297,6 +405,7 @@ fn main() -> ExitCode {
             })
         }
         Command::Study { motion, fmus, cases, out, decimation } => study(motion, fmus, cases, out, decimation),
+        Command::Run { motion, fmus, connect, record, decimation, out } => run(motion, fmus, connect, record, decimation, out),
         Command::Tune { fmus, rho, m0, gamma_factor, r_force, rms, duration, out } => tune(fmus, rho, m0, gamma_factor, r_force, rms, duration, out),
     };
     match result {

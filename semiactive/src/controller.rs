@@ -178,7 +178,7 @@ impl MrDamperController {
             }
             ForceLaw::Lqr => {
                 let d = LqrDesign::new(&config.design_model, &config.lqr)?;
-                summary.riccati_residual = d.residual;
+                summary.riccati_residual = d.riccati.residual_normalized;
                 lqr = Some(d.law());
             }
         }

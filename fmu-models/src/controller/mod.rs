@@ -171,6 +171,7 @@ impl Model for MrDamperControllerFmu {
         let s = controller.summary();
         values[self.layout.gamma_min as usize] = s.gamma_min;
         values[self.layout.gamma_used as usize] = s.gamma_used;
+        values[self.layout.riccati_residual as usize] = s.riccati_residual;
         log.event(&format!(
             "MRDamperController: forceLaw {:?}, voltageLaw {:?}, gamma_min {}, gamma {}, Riccati residual {:e}",
             controller.config().force_law,

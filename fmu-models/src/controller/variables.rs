@@ -41,6 +41,7 @@ pub struct Layout {
     pub use_measured_voltage: u32,
     pub gamma_min: u32,
     pub gamma_used: u32,
+    pub riccati_residual: u32,
     pub x: VrRange,
     pub xd: VrRange,
     pub f_meas: u32,
@@ -303,6 +304,11 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
         None,
         "The gamma of the H-infinity design; 0 unless forceLaw = bilinearHinf",
     );
+    let riccati_residual = t.calculated_parameter(
+        "riccati_residual",
+        None,
+        "Normalized residual of the design's Riccati equation (H-infinity or LQR): ||F(P)|| / (||Q|| + 2 ||A|| ||P|| + ||R|| ||P||^2); 0 for forceLaw = none",
+    );
 
     let x = t.input_array("x", Some("m"), n, |i| {
         format!("Measured displacement of floor {i} relative to the ground")
@@ -468,6 +474,7 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
         use_measured_voltage,
         gamma_min,
         gamma_used,
+        riccati_residual,
         x,
         xd,
         f_meas,
