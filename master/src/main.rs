@@ -264,7 +264,7 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
         let mut line = |label: &str, rho: f64, m0: f64, gf: f64, case: &str, m: &master::study::Metrics| {
             let (s, top, x1) = score(m);
             pb.inc(1);
-            pb.println(format!("{label:<32}{s:>14.4}{top:>14.4}{x1:>14.4}{:>12.4}{:>12.4}{:>12.4}", m.tracking_error, m.dissipative_share, m.rms_force);
+            pb.println(format!("{label:<32}{s:>14.4}{top:>14.4}{x1:>14.4}{:>12.4}{:>12.4}{:>12.4}", m.tracking_error, m.dissipative_share, m.rms_force));
             csv.push_str(&format!("{name},{rho},{m0},{gf},{case},{s},{top},{x1},{},{},{}\n", m.tracking_error, m.dissipative_share, m.rms_force));
         };
         for (label, m) in &rows {
