@@ -4,6 +4,7 @@
 pub mod cosim;
 pub mod fmulog;
 pub mod motion;
+pub mod plots;
 pub mod report;
 pub mod study;
 

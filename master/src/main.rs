@@ -205,6 +205,7 @@ fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimat
     let results = run_cases_with(&cfg, &cases, threads(), run_case_keeping_partial);
     let elapsed = t0.elapsed().as_secs_f64();
     let mut ok = Vec::new();
+    let mut records = Vec::new();
     let mut failed = Vec::new();
     for (case, r) in results {
         match r {
@@ -212,7 +213,10 @@ fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimat
                 let path = out.join(format!("case_{}.csv", case.letter()));
                 report::write_record_csv(&path, &o.record, decimation)?;
                 match o.error {
-                    None => ok.push((case, o.metrics)),
+                    None => {
+                        ok.push((case, o.metrics));
+                        records.push(o.record);
+                    }
                     Some(e) => failed.push(format!("{e}\n  (the {} rows recorded before the failure are in {})", o.record.rows.len(), path.display())),
                 }
             }
@@ -225,6 +229,9 @@ fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimat
     println!("{}", report::table(&ok, true));
     report::write_metrics_csv(&out.join("metrics.csv"), &ok)?;
     report::write_summary_json(&out.join("summary.json"), &m.name, &[("elapsed_s".into(), format!("{elapsed}"))], &ok)?;
+    let for_plots: Vec<_> = ok.iter().zip(&records).map(|((c, m), r)| (*c, r, m)).collect();
+    let plots = master::plots::write_study_plots(&out, &m.name, cfg.stories, &for_plots)?;
+    println!("plots: {}", plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "));
     println!("{} cases in {elapsed:.2} s; metrics in {1}/metrics.csv and {1}/summary.json, trajectories in {1}/case_*.csv", ok.len(), out.display());
     if failed.is_empty() {
         Ok(())
