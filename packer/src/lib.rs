@@ -59,6 +59,18 @@ pub fn controller_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec,
     })
 }
 
+/// The damper-alone FMU (no structure: nothing in resources/).
+pub fn damper_spec(file_stem: &str) -> FmuSpec {
+    let (info, _) = fmu_models::damper::MrDamperFmu::new();
+    FmuSpec {
+        file_stem: file_stem.to_string(),
+        documentation: fmu_models::damper::docs::index_html(&info),
+        info,
+        lib_name: "mr_damper",
+        resources: vec![],
+    }
+}
+
 /// Every FMU the project ships.
 pub fn shipped_fmus() -> Vec<FmuSpec> {
     let root = repo_root();
@@ -74,6 +86,7 @@ pub fn shipped_fmus() -> Vec<FmuSpec> {
         plant_spec("IsolatedStructure10", &ten).expect("valid structure"),
         controller_spec("MRDamperController", &four).expect("valid structure"),
         controller_spec("MRDamperController10", &ten).expect("valid structure"),
+        damper_spec("MRDamper"),
     ]
 }
 
@@ -157,6 +170,8 @@ pub fn build_libraries(profile: &str) -> Result<PathBuf, String> {
             "plant-fmu",
             "-p",
             "controller-fmu",
+            "-p",
+            "damper-fmu",
         ])
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;

@@ -1,0 +1,410 @@
+//! MRDamper through its C entry points, as an importer would drive it: signatures, parameter
+//! checks, the feedthrough of the force, agreement with `semiactive`, FMU state, allocations.
+
+use fmi2_export::testing::{callbacks, last_error};
+use fmi2_export::types::*;
+use mr_damper::*;
+use semiactive::damper::fit::{simulate, DamperRecord};
+use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+use std::ffi::CString;
+use std::ptr::{null, null_mut};
+
+// Allocations counted per thread, so that tests running in parallel do not disturb each other.
+struct Counting;
+
+thread_local! {
+    static COUNT: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        COUNT.with(|c| c.set(c.get() + 1));
+        System.alloc(l)
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        COUNT.with(|c| c.set(c.get() + 1));
+        System.realloc(p, l, n)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+struct Fmu {
+    c: fmi2Component,
+    name: String,
+    info: fmi2_export::ModelInfo,
+}
+
+impl Drop for Fmu {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.c) }
+    }
+}
+
+fn instantiate(name: &str) -> Fmu {
+    let info = MrDamperFmu::new().0;
+    let cb = callbacks();
+    let n = CString::new(name).unwrap();
+    let g = CString::new(fmi2_export::content_guid(&info)).unwrap();
+    let c = unsafe { fmi2Instantiate(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0) };
+    assert!(!c.is_null(), "{:?}", last_error(name));
+    Fmu {
+        c,
+        name: name.into(),
+        info,
+    }
+}
+
+/// An instance with `damperModel` = `model` (2: Bouc-Wen with vMax = 2.25 V), initialized.
+fn ready(name: &str, model: i32) -> Fmu {
+    let p = instantiate(name);
+    assert_eq!(p.set_int("damperModel", model), fmi2OK);
+    if model == 2 {
+        assert_eq!(p.set("vMax", BoucWenParams::V_MAX), fmi2OK);
+    }
+    p.init();
+    p
+}
+
+impl Fmu {
+    fn vr(&self, name: &str) -> u32 {
+        self.info
+            .table
+            .find(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    }
+    fn set(&self, name: &str, v: f64) -> fmi2Status {
+        let vr = self.vr(name);
+        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
+    }
+    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
+        let vr = self.vr(name);
+        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
+    }
+    fn get(&self, name: &str) -> f64 {
+        let vr = self.vr(name);
+        let mut v = f64::NAN;
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
+            fmi2OK,
+            "{:?}",
+            self.last_error()
+        );
+        v
+    }
+    fn outputs(&self) -> [f64; 4] {
+        ["f", "z", "y", "u"].map(|n| self.get(n))
+    }
+    fn enter_init(&self) -> fmi2Status {
+        unsafe {
+            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
+            fmi2EnterInitializationMode(self.c)
+        }
+    }
+    fn exit_init(&self) -> fmi2Status {
+        unsafe { fmi2ExitInitializationMode(self.c) }
+    }
+    fn init(&self) {
+        assert_eq!(self.enter_init(), fmi2OK);
+        assert_eq!(self.exit_init(), fmi2OK, "{}", self.last_error());
+    }
+    fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { fmi2DoStep(self.c, t, h, 1) }
+    }
+    fn last_error(&self) -> String {
+        last_error(&self.name).unwrap_or_default()
+    }
+}
+
+const H: f64 = 1e-3;
+
+/// A deterministic piston motion and voltage at step k (t = k ms): two incommensurate sines,
+/// voltage steps through [0, 2.25] V.
+fn drive(k: usize) -> (f64, f64, f64) {
+    let t = k as f64 * H;
+    let w = 2.0 * std::f64::consts::PI;
+    let x = 0.01 * (1.5 * w * t).sin() + 0.002 * (6.1 * w * t).sin();
+    let xd = 0.01 * 1.5 * w * (1.5 * w * t).cos() + 0.002 * 6.1 * w * (6.1 * w * t).cos();
+    let v = [0.0, 0.4, 2.25, 0.8, 1.25][(k / 150) % 5];
+    (x, xd, v)
+}
+
+/// Steps k0..k0+steps: set the inputs of t_k, read the outputs there, step. Returns the outputs.
+fn run(p: &Fmu, k0: usize, steps: usize) -> Vec<[f64; 4]> {
+    (k0..k0 + steps)
+        .map(|k| {
+            let (x, xd, v) = drive(k);
+            assert_eq!(p.set("x", x), fmi2OK);
+            assert_eq!(p.set("xd", xd), fmi2OK);
+            assert_eq!(p.set("v", v), fmi2OK);
+            let o = p.outputs();
+            assert_eq!(p.step(k as f64 * H, H), fmi2OK, "{}", p.last_error());
+            o
+        })
+        .collect()
+}
+
+#[test]
+fn entry_points_have_the_official_signatures() {
+    fmi2_export::check_official_signatures!();
+}
+
+#[test]
+fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
+    let p = instantiate("bad-params-set");
+    assert_eq!(p.set_int("damperModel", 0), fmi2Error);
+    assert!(
+        p.last_error()
+            .contains("\"damperModel\" = 0 is outside its allowed range [1, 2]"),
+        "{}",
+        p.last_error()
+    );
+    assert_eq!(p.set("vMax", -1.0), fmi2Error);
+    assert!(
+        p.last_error().contains("\"vMax\" = -1"),
+        "{}",
+        p.last_error()
+    );
+    assert_eq!(p.set("bw_n", 11.0), fmi2Error);
+    assert!(
+        p.last_error().contains("\"bw_n\" = 11"),
+        "{}",
+        p.last_error()
+    );
+    assert_eq!(p.set("sigma1", f64::NAN), fmi2Error);
+    assert!(p.last_error().contains("not a finite number"));
+    // Refused at initialization: allowed by min = 0 but the model needs > 0.
+    for (model, name, needle) in [
+        (
+            1,
+            "Fc",
+            "parameter \"Fc\" = 0 is outside its allowed range (0, inf)",
+        ),
+        (
+            1,
+            "sigma0a",
+            "parameter \"sigma0a\" = 0 is outside its allowed range (0, inf)",
+        ),
+        (
+            2,
+            "bw_c0a",
+            "parameter \"bw_c0a\" = 0 is outside its allowed range (0, inf)",
+        ),
+        (
+            2,
+            "bw_eta",
+            "parameter \"bw_eta\" = 0 is outside its allowed range (0, inf)",
+        ),
+    ] {
+        let p = instantiate(&format!("bad-init-{name}"));
+        assert_eq!(p.set_int("damperModel", model), fmi2OK);
+        assert_eq!(p.set(name, 0.0), fmi2OK);
+        assert_eq!(p.enter_init(), fmi2OK);
+        assert_eq!(p.exit_init(), fmi2Error);
+        assert!(p.last_error().contains(needle), "{}", p.last_error());
+        // The mistake can be corrected in initialization mode.
+        assert_eq!(p.set(name, 1.0), fmi2OK);
+        assert_eq!(p.exit_init(), fmi2OK, "{}", p.last_error());
+    }
+}
+
+#[test]
+fn nan_and_infinite_inputs_are_refused_and_outputs_stay_finite() {
+    let p = ready("nan-input", 2);
+    run(&p, 0, 100);
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        for input in ["x", "xd", "v"] {
+            assert_eq!(p.set(input, bad), fmi2Error);
+            assert!(
+                p.last_error().contains("not a finite number"),
+                "{}",
+                p.last_error()
+            );
+        }
+    }
+    assert!(run(&p, 100, 10).iter().flatten().all(|v| v.is_finite()));
+}
+
+#[test]
+fn the_force_feeds_through_from_the_inputs_at_the_same_instant() {
+    // LuGre at z = 0: f = (s1 + s2a + s2b v) xd, set and read without a step.
+    let p = ready("feedthrough-lugre", 1);
+    let g = LuGreParams::TABLE_I_CONVERGED;
+    assert_eq!(p.get("f"), 0.0);
+    assert_eq!(p.set("xd", 0.05), fmi2OK);
+    assert_eq!(p.set("v", 0.5), fmi2OK);
+    let want = (g.sigma1 + g.sigma2a + g.sigma2b * 0.5) * 0.05;
+    assert!(
+        (p.get("f") - want).abs() < 1e-12,
+        "{} vs {want}",
+        p.get("f")
+    );
+    assert_eq!(p.get("z"), 0.0);
+    // The voltage is clipped to [0, vMax].
+    assert_eq!(p.set("v", 7.0), fmi2OK);
+    let want = (g.sigma1 + g.sigma2a + g.sigma2b * LuGreParams::V_MAX) * 0.05;
+    assert!((p.get("f") - want).abs() < 1e-12);
+    // After a step the state moved; new inputs change f but not z.
+    assert_eq!(p.step(0.0, H), fmi2OK);
+    let z = p.get("z");
+    assert!(z > 0.0 && z <= g.fc / g.sigma0a, "{z}");
+    assert_eq!(p.set("xd", -0.05), fmi2OK);
+    let f_neg = p.get("f");
+    assert_eq!(p.get("z"), z);
+    let mut ds = [0.0];
+    let want = Damper::LuGre(g).evaluate(0.0, -0.05, &[z], LuGreParams::V_MAX, &mut ds);
+    assert_eq!(f_neg, want);
+
+    // Bouc-Wen: f = c1 y' + k1 (x - x0) moves with x through k1 and k0 (x - y).
+    let q = ready("feedthrough-bw", 2);
+    let f0 = q.get("f");
+    assert_eq!(q.set("x", 0.01), fmi2OK);
+    assert!(q.get("f") > f0);
+    assert_eq!(
+        q.get("y"),
+        0.0,
+        "y is the state at t0 (y = x set in initialization mode)"
+    );
+}
+
+#[test]
+fn the_fmu_matches_semiactive_driven_the_same_way() {
+    // The FMU's timing is that of semiactive::damper::fit::simulate: force at t_k from the inputs
+    // at t_k, inputs held (piston ramping with the held velocity) over the step.
+    let n = 3000;
+    let mut rec = DamperRecord::default();
+    for k in 0..n {
+        let (x, xd, v) = drive(k);
+        rec.t.push(k as f64 * H);
+        rec.x.push(x);
+        rec.xd.push(xd);
+        rec.v.push(v);
+        rec.f.push(0.0);
+    }
+    for (model, damper, v_max) in [
+        (
+            1,
+            Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+            LuGreParams::V_MAX,
+        ),
+        (
+            2,
+            Damper::BoucWen(BoucWenParams::SPENCER_1997),
+            BoucWenParams::V_MAX,
+        ),
+    ] {
+        let p = ready(&format!("match-{model}"), model);
+        // Same initial inputs as the reference's first sample.
+        let want = simulate(&damper, &rec, v_max, 1e-10, 1e-10).unwrap();
+        let got: Vec<f64> = run(&p, 0, n).iter().map(|o| o[0]).collect();
+        let scale = want.iter().fold(0.0f64, |m, f| m.max(f.abs()));
+        let worst = got
+            .iter()
+            .zip(&want)
+            .skip(1)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            worst < 1e-6 * scale,
+            "damperModel {model}: worst difference {worst} N (peak force {scale} N)"
+        );
+        if model == 1 {
+            let g = LuGreParams::TABLE_I_CONVERGED;
+            assert!(run(&p, n, 1000)
+                .iter()
+                .all(|o| o[1].abs() <= g.fc / g.sigma0a * (1.0 + 1e-9)));
+        } else {
+            // u follows v through the lag; y and z are the Bouc-Wen states.
+            let o = p.outputs();
+            assert!(o[2].is_finite() && o[2] != 0.0 && (0.0..=2.25).contains(&o[3]));
+        }
+    }
+}
+
+#[test]
+fn a_restored_state_repeats_the_run_bit_for_bit() {
+    for model in [1, 2] {
+        let p = ready(&format!("restore-{model}"), model);
+        run(&p, 0, 500);
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(unsafe { fmi2GetFMUstate(p.c, &mut s) }, fmi2OK);
+        let first = run(&p, 500, 700);
+        assert_eq!(unsafe { fmi2SetFMUstate(p.c, s) }, fmi2OK);
+        let again = run(&p, 500, 700);
+        let same = |a: &[[f64; 4]], b: &[[f64; 4]]| {
+            a.iter()
+                .flatten()
+                .zip(b.iter().flatten())
+                .all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        assert!(same(&first, &again), "damperModel {model}");
+
+        // Serialized, then loaded into a fresh instance that was never initialized.
+        let mut size = 0;
+        assert_eq!(
+            unsafe { fmi2SerializedFMUstateSize(p.c, s, &mut size) },
+            fmi2OK
+        );
+        let mut bytes = vec![0 as fmi2Byte; size];
+        assert_eq!(
+            unsafe { fmi2SerializeFMUstate(p.c, s, bytes.as_mut_ptr(), size) },
+            fmi2OK
+        );
+        let q = instantiate(&format!("restore-fresh-{model}"));
+        let mut s2: fmi2FMUstate = null_mut();
+        assert_eq!(
+            unsafe { fmi2DeSerializeFMUstate(q.c, bytes.as_ptr(), size, &mut s2) },
+            fmi2OK,
+            "{}",
+            q.last_error()
+        );
+        assert_eq!(
+            unsafe { fmi2SetFMUstate(q.c, s2) },
+            fmi2OK,
+            "{}",
+            q.last_error()
+        );
+        let third = run(&q, 500, 700);
+        assert!(same(&first, &third), "damperModel {model}, fresh instance");
+        unsafe {
+            fmi2FreeFMUstate(p.c, &mut s);
+            fmi2FreeFMUstate(q.c, &mut s2);
+        }
+    }
+}
+
+#[test]
+fn do_step_does_not_allocate() {
+    for model in [1, 2] {
+        let p = ready(&format!("alloc-{model}"), model);
+        let (x_vr, xd_vr, v_vr, f_vr) = (p.vr("x"), p.vr("xd"), p.vr("v"), p.vr("f"));
+        let before = COUNT.with(|c| c.get());
+        let mut f = 0.0;
+        let mut sum = 0.0;
+        for k in 0..2000 {
+            let (x, xd, v) = drive(k);
+            unsafe {
+                fmi2SetReal(p.c, &x_vr, 1, &x);
+                fmi2SetReal(p.c, &xd_vr, 1, &xd);
+                fmi2SetReal(p.c, &v_vr, 1, &v);
+                fmi2GetReal(p.c, &f_vr, 1, &mut f);
+                assert_eq!(fmi2DoStep(p.c, k as f64 * H, H, 1), 0);
+            }
+            sum += f.abs();
+        }
+        let after = COUNT.with(|c| c.get());
+        assert!(sum > 0.0);
+        assert_eq!(
+            after - before,
+            0,
+            "damperModel {model}: {} allocations in 2000 steps",
+            after - before
+        );
+    }
+}
