@@ -6,6 +6,7 @@ pub mod fmulog;
 pub mod motion;
 pub mod plots;
 pub mod report;
+pub mod ssp;
 pub mod study;
 
 use fmi::fmi2::import::Fmi2Import;

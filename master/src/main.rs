@@ -123,6 +123,11 @@ enum Command {
         #[arg(long, default_value = "out/run.csv")]
         out: PathBuf,
     },
+    /// SSP 1.0 system file of the coupled FMUs: write one, or run one with this master
+    Ssp {
+        #[command(subcommand)]
+        cmd: SspCmd,
+    },
     /// Tuning study of the controller defaults: case (d) over a grid of rho, m0 and gammaFactor,
     /// against (b), (c) and (e), on the random excitation and El Centro
     Tune {
@@ -148,6 +153,40 @@ enum Command {
         duration: f64,
         /// Output folder
         #[arg(long, default_value = "out/tuning")]
+        out: PathBuf,
+    },
+}
+
+#[derive(Subcommand)]
+enum SspCmd {
+    /// Write an .ssp: both FMUs as resources, the SPEC 4 connections, one parameter set per study case
+    Write {
+        #[command(flatten)]
+        fmus: FmuArgs,
+        /// Stop time of the DefaultExperiment [s]
+        #[arg(long, default_value_t = 60.0)]
+        stop_time: f64,
+        /// Output file
+        #[arg(long, default_value = "target/ssp/IsolatedBuilding.ssp")]
+        out: PathBuf,
+    },
+    /// Run an .ssp with this master (the system as bound, a study case, a parameter set or an SSD)
+    Run {
+        /// The .ssp file
+        ssp: PathBuf,
+        /// Study case a-j (its parameter set and connections)
+        #[arg(long, conflicts_with_all = ["set", "ssd"])]
+        case: Option<char>,
+        /// Parameter set inside the archive, e.g. resources/case_c.ssv
+        #[arg(long, conflicts_with = "ssd")]
+        set: Option<String>,
+        /// System structure inside the archive, e.g. IdealActive.ssd
+        #[arg(long)]
+        ssd: Option<String>,
+        #[command(flatten)]
+        motion: MotionArgs,
+        /// Output CSV
+        #[arg(long, default_value = "out/ssp/result.csv")]
         out: PathBuf,
     },
 }
@@ -413,6 +452,29 @@ fn main() -> ExitCode {
         }
         Command::Study { motion, fmus, cases, out, decimation } => study(motion, fmus, cases, out, decimation),
         Command::Run { motion, fmus, connect, record, decimation, out } => run(motion, fmus, connect, record, decimation, out),
+        Command::Ssp { cmd: SspCmd::Write { fmus, stop_time, out } } => parse_assignments(&fmus.param).and_then(|p| {
+            let opts = master::ssp::WriteOptions {
+                plant_fmu: fmus.plant.clone(),
+                controller_fmu: fmus.controller.clone(),
+                plant_parameters: p,
+                controller_parameters: parse_assignments(&fmus.ctrl)?,
+                stop_time,
+            };
+            master::ssp::write_ssp(&out, &opts).map(|_| println!("wrote {}", out.display()))
+        }),
+        Command::Ssp { cmd: SspCmd::Run { ssp, case, set, ssd, motion, out } } => (|| {
+            let unit = motion::parse_unit(&motion.unit)?;
+            let req = MotionRequest { motion: &motion.motion, unit, pga: motion.pga, duration: motion.duration, seed: motion.seed, rms: motion.rms, h: motion.step };
+            let m = motion::load(&req, &repo())?;
+            let sel = case.map(String::from).or(set).or(ssd).unwrap_or_default();
+            let rec = master::ssp::run_ssp(&ssp, &sel, &m.ag, motion.step)?;
+            if let Some(dir) = out.parent() {
+                std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+            }
+            report::write_record_csv(&out, &rec, 1)?;
+            println!("{} rows ({}) written to {}", rec.rows.len(), m.name, out.display());
+            Ok(())
+        })(),
         Command::Tune { fmus, rho, m0, gamma_factor, r_force, rms, duration, out } => tune(fmus, rho, m0, gamma_factor, r_force, rms, duration, out),
     };
     match result {

@@ -1,0 +1,238 @@
+"""The SSP 1.0 archive of the coupled system (docs/ssp.md), run by FMPy and by the Rust master.
+
+The archive is written by `cargo run --release -p master --example ssp -- write` from the packed
+FMUs in target/fmu. The same archive is then run
+
+* by the Rust master (`--example ssp -- run --case X`, SPEC 4 order through master::ssp::run_ssp),
+  on a ground motion given as a CSV file (sum of sines, ramped in from ag(0) = 0), and
+* by `fmpy.ssp.simulation.simulate_ssp` with exactly the ag column the Rust run used.
+
+What FMPy 0.3.32's simulate_ssp does, and how the comparison accounts for it:
+
+1. Parameter bindings in the SSD are parsed (and validated) but not applied: the parameter set
+   must be passed as `parameter_set=`. We pass the archive's own .ssv, read with fmpy's read_ssv.
+2. Boolean parameters are set as `value != 0.0` with `value` the string from the .ssv, so
+   "false" becomes true (isolationLocked would lock the isolation layer). The test converts the
+   Boolean values of the parameter set to 1.0 / 0.0 before passing it.
+3. Jacobi stepping: at each t_k every FMU gets its inputs from the connector values, steps, and
+   its outputs are read; only then are the connections applied. So a value crosses a connection
+   one step late, and FMPy's row "t_k" holds the values after the step, at t_(k+1).
+   - The system input ag reaches plant.ag one step late: we give FMPy the input shifted by one
+     step (ag(t + h)); plant.ag starts at 0.0 in FMPy, hence the motion starts at ag(0) = 0.
+   - FMPy row k is compared with Rust row k + 1.
+   - In the loop, the controller's v applied over [t_k, t_(k+1)] was computed from the plant's
+     outputs at t_(k-1), not t_k as in SPEC 4: a one-step delay in the feedback that no
+     component order or input shift can remove. Where the controller output is constant
+     (case (c), v = 0) the two runs are bit-identical; where it feeds back, they differ by what
+     one step of delay does, and the tolerances below are the measured difference with margin.
+   - The controller outputs that depend on its inputs (f_hat, z_hat, eps, ...) are read by FMPy
+     after doStep, before the new inputs are set, so they are not compared in case (c).
+4. Only SystemStructure.ssd is read; for the variant IdealActive.ssd (case (i)) the test copies
+   the archive with that SSD as SystemStructure.ssd.
+
+Also checked: every .ssd and .ssv of the archive against the SSP 1.0 XSDs that FMPy ships
+(fmpy/ssp/schema).
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import subprocess
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import fmpy.ssp
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import read_ssd, read_ssv
+
+REPO = Path(__file__).resolve().parents[2]
+FMU_DIR = REPO / "target" / "fmu"
+H = 1e-3
+DURATION = 5.0
+SCHEMA = Path(fmpy.ssp.__file__).parent / "schema"
+
+# Case (c): no feedback through the controller, so plant and controller-input columns must agree
+# to rounding (measured: bit-identical).
+TOL_EXACT = 1e-12
+# Case (d): max |FMPy - Rust| / max |Rust| per plant output. Measured on this motion (5 s):
+# a[1] 3.0e-3, f 1.3e-3, xd[1] 1.2e-3, base_shear 1.2e-3, x[1] 9.7e-5, upper floors < 2e-5.
+TOL_D_PEAK = 1e-2
+# ... the SPEC 5 figures (RMS floor accelerations, peak/RMS x1, peak base shear): measured
+# <= 3.9e-6 relative; the RMS of the applied voltage: measured 0.25 % (pointwise, v differs by
+# up to 0.074 V of 1.25 V: the delayed command).
+TOL_D_FIGURE = 1e-4
+TOL_D_RMS_V = 2e-2
+# Case (i), ideal active force f_d fed back one step late: max/peak measured up to 2.7e-2
+# (a[1]), 0.4-1.3e-2 elsewhere; figures within 5.3e-3; RMS of f_act within 0.09 %.
+TOL_I_PEAK = 6e-2
+TOL_I_FIGURE = 2e-2
+INPUTS = ("plant.ag", "plant.v", "plant.f_act")
+
+def example_command() -> list[str]:
+    exe = os.environ.get("SSP_EXAMPLE_BIN")
+    if exe:
+        return shlex.split(exe)
+    return ["cargo", "run", "--release", "-q", "-p", "master", "--example", "ssp", "--"]
+
+
+def run_example(*args: str) -> None:
+    p = subprocess.run(example_command() + list(args), cwd=REPO, capture_output=True, text=True, timeout=900)
+    assert p.returncode == 0, f"example ssp {' '.join(args)} failed:\n{p.stdout}\n{p.stderr}"
+
+
+@pytest.fixture(scope="module")
+def work(tmp_path_factory):
+    for name in ("IsolatedStructure.fmu", "MRDamperController.fmu"):
+        if not (FMU_DIR / name).is_file():
+            pytest.fail(f"{FMU_DIR / name} not found: build the FMUs with `cargo run --release -p packer`",
+                        pytrace=False)
+    d = tmp_path_factory.mktemp("ssp")
+    ssp = d / "IsolatedBuilding.ssp"
+    run_example("write", "--out", str(ssp), "--stop-time", str(DURATION))
+    # The ground motion: a sum of sines over the structure's modes, ramped in over 0.5 s, so
+    # that ag(0) = 0 (FMPy's plant.ag connector is 0.0 over the first step).
+    t = np.arange(round(DURATION / H) + 1) * H
+    rng = np.random.default_rng(3)
+    ag = sum(0.3 * np.sin(2 * np.pi * f * t + rng.uniform(0, 2 * np.pi)) for f in (1.2, 1.7, 2.9, 4.6, 7.4, 9.3, 13.0))
+    ag *= np.minimum(t / 0.5, 1.0)
+    motion = d / "ag.csv"
+    np.savetxt(motion, np.c_[t, ag], delimiter=",", header="time,ag", comments="", fmt="%.17g")
+    return {"dir": d, "ssp": ssp, "motion": motion, "ag": ag}
+
+
+_rust: dict = {}
+_fmpy: dict = {}
+
+
+def rust_run(work, case: str) -> np.ndarray:
+    if case not in _rust:
+        out = work["dir"] / f"rust_{case}.csv"
+        run_example("run", str(work["ssp"]), "--case", case, "--motion", str(work["motion"]),
+                    "--duration", str(DURATION), "--step", str(H), "--out", str(out))
+        _rust[case] = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+    return _rust[case]
+
+
+def archive_for(work, ssd: str) -> Path:
+    """The archive itself, or a copy with `ssd` as its SystemStructure.ssd (FMPy reads only that)."""
+    if ssd == "SystemStructure.ssd":
+        return work["ssp"]
+    dst = work["dir"] / f"as_default_{ssd}.ssp"
+    with zipfile.ZipFile(work["ssp"]) as zi, zipfile.ZipFile(dst, "w") as zo:
+        for info in zi.infolist():
+            if info.filename != "SystemStructure.ssd":
+                zo.writestr(info.filename, zi.read(info.filename), compress_type=info.compress_type)
+        zo.writestr("SystemStructure.ssd", zi.read(ssd), compress_type=zipfile.ZIP_DEFLATED)
+    return dst
+
+
+def fmpy_run(work, case: str, ssd: str = "SystemStructure.ssd") -> np.ndarray:
+    if case not in _fmpy:
+        ssp = archive_for(work, ssd)
+        ps = read_ssv(str(ssp), resource=f"resources/case_{case}.ssv")  # validates against the XSD
+        for p in ps.parameters:  # FMPy sets a Boolean as (string != 0.0): give it numbers
+            if p.type == "Boolean":
+                p.value = {"true": 1.0, "1": 1.0, "false": 0.0, "0": 0.0}[p.value.strip()]
+        ag = rust_run(work, case)["ag"]  # exactly the samples the Rust master used
+        n = len(ag)
+        shifted = lambda t: float(ag[min(int(round(t / H)) + 1, n - 1)])  # noqa: E731
+        _fmpy[case] = simulate_ssp(str(ssp), start_time=0.0, stop_time=DURATION, step_size=H,
+                                   parameter_set=ps, input={"ag": shifted})
+    return _fmpy[case]
+
+
+def aligned(work, case: str, ssd: str = "SystemStructure.ssd"):
+    r, f = rust_run(work, case), fmpy_run(work, case, ssd)
+    n = min(len(f), len(r) - 1)
+    assert n >= round(DURATION / H) - 1, (len(f), len(r))
+    # FMPy row k holds the values after the step from t_k: Rust row k + 1.
+    assert np.allclose(f["time"][:n] + H, r["time"][1:n + 1], atol=1e-9)
+    return r[1:n + 1], f[:n]
+
+
+def rel_peak(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.max(np.abs(a - b)) / max(np.max(np.abs(b)), 1e-300))
+
+
+def plant_columns(f: np.ndarray, r: np.ndarray) -> list[str]:
+    return [c for c in f.dtype.names if c.startswith("plant.") and c in r.dtype.names]
+
+
+def plant_outputs(f: np.ndarray, r: np.ndarray) -> list[str]:
+    cols = [c for c in plant_columns(f, r) if c not in INPUTS and np.max(np.abs(r[c])) > 0]
+    assert {"plant.x[1]", "plant.a[4]", "plant.base_shear"} <= set(cols)
+    assert np.array_equal(f["plant.ag"], r["plant.ag"])  # the same ground motion
+    return cols
+
+
+def figures(rec: np.ndarray, n: int = 4) -> dict:
+    rms = lambda x: float(np.sqrt(np.mean(x ** 2)))  # noqa: E731
+    fig = {f"rms_a{i}": rms(rec[f"plant.a[{i}]"]) for i in range(1, n + 1)}
+    fig.update(peak_x1=float(np.max(np.abs(rec["plant.x[1]"]))), rms_x1=rms(rec["plant.x[1]"]),
+               peak_base_shear=float(np.max(np.abs(rec["plant.base_shear"]))))
+    return fig
+
+
+def test_archive_validates_against_the_ssp_schemas(work):
+    from lxml import etree
+    ssd_schema = etree.XMLSchema(file=str(SCHEMA / "SystemStructureDescription.xsd"))
+    ssv_schema = etree.XMLSchema(file=str(SCHEMA / "SystemStructureParameterValues.xsd"))
+    with zipfile.ZipFile(work["ssp"]) as z:
+        names = z.namelist()
+        assert {"SystemStructure.ssd", "IdealActive.ssd", "IdealSemiActive.ssd",
+                "resources/IsolatedStructure.fmu", "resources/MRDamperController.fmu"} <= set(names)
+        assert {f"resources/case_{c}.ssv" for c in "abcdefghij"} <= set(names)
+        for name in names:
+            schema = ssd_schema if name.endswith(".ssd") else ssv_schema if name.endswith(".ssv") else None
+            if schema is not None:
+                doc = etree.fromstring(z.read(name))
+                assert schema.validate(doc), f"{name}: {schema.error_log}"
+
+
+def test_fmpy_reads_the_system(work):
+    ssd = read_ssd(str(work["ssp"]))  # validates SystemStructure.ssd and the bound .ssv
+    comps = {c.name: c.source for c in ssd.system.elements}
+    assert comps == {"plant": "resources/IsolatedStructure.fmu", "ctrl": "resources/MRDamperController.fmu"}
+    [binding] = ssd.system.parameterBindings
+    assert binding.source == "resources/case_d.ssv"
+    got = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
+    want = {(None, "ag", "plant", "ag"), ("ctrl", "v", "plant", "v"), ("plant", "f", "ctrl", "f_meas")}
+    want |= {("plant", f"{s}[{i}]", "ctrl", f"{s}[{i}]") for s in ("x", "xd") for i in range(1, 5)}
+    assert got == want  # SPEC 4
+
+
+def test_case_c_fmpy_equals_rust_master(work):
+    r, f = aligned(work, "c")
+    cols = plant_columns(f, r) + [c for c in f.dtype.names if c.startswith("ctrl.") and c in r.dtype.names
+                                  and c.split(".", 1)[1].split("[")[0] in ("x", "xd", "f_meas", "v", "f_d", "f_sa", "c_d")]
+    assert "plant.a[4]" in cols and "ctrl.f_meas" in cols and "ctrl.v" in cols
+    assert np.max(np.abs(r["plant.x[1]"])) > 1e-4  # the isolation layer moves (not locked)
+    bad = {c: rel_peak(f[c], r[c]) for c in cols if np.max(np.abs(f[c] - r[c])) > TOL_EXACT * max(np.max(np.abs(r[c])), 1e-300)}
+    assert not bad, f"case (c) differs beyond rounding: {bad}"
+
+
+def test_case_d_fmpy_within_tolerance(work):
+    r, f = aligned(work, "d")
+    diffs = {c: rel_peak(f[c], r[c]) for c in plant_outputs(f, r)}
+    assert max(diffs.values()) <= TOL_D_PEAK, diffs
+    rms = lambda x: float(np.sqrt(np.mean(x ** 2)))  # noqa: E731
+    assert abs(rms(f["plant.v"]) - rms(r["plant.v"])) <= TOL_D_RMS_V * rms(r["plant.v"])
+    # The one-step feedback delay of FMPy's Jacobi stepping is there (else the doc is stale).
+    assert rel_peak(f["plant.v"], r["plant.v"]) > 1e-3
+    fr, ff = figures(r), figures(f)
+    for k in fr:
+        assert abs(ff[k] - fr[k]) <= TOL_D_FIGURE * abs(fr[k]), (k, ff[k], fr[k])
+
+
+def test_case_i_variant_ssd_fmpy_within_tolerance(work):
+    r, f = aligned(work, "i", "IdealActive.ssd")
+    assert np.max(np.abs(r["plant.f_act"])) > 1.0 and np.max(np.abs(r["plant.f"])) == 0.0
+    diffs = {c: rel_peak(f[c], r[c]) for c in plant_outputs(f, r) + ["plant.f_act"]}
+    assert max(diffs.values()) <= TOL_I_PEAK, diffs
+    fr, ff = figures(r), figures(f)
+    for k in fr:
+        assert abs(ff[k] - fr[k]) <= TOL_I_FIGURE * abs(fr[k]), (k, ff[k], fr[k])
