@@ -10,3 +10,21 @@
 pub mod controller;
 pub mod damper;
 pub mod plant;
+
+/// The coupled system of SPEC section 4, drawn for the FMUs' documentation pages (HTML `<pre>`).
+pub const CONNECTION_DIAGRAM: &str = r#"<h2>The coupled system (SPEC section 4)</h2>
+<pre>
+                      ag [m/s2] (ground acceleration)
+                        |
+                        v
+  +-------------------------------+   x[i], xd[i]  ->  x[i], xd[i]   +-------------------------------+
+  | IsolatedStructure  (plant)    | -------------------------------> | MRDamperController            |
+  |  N-story shear building,      |   f            ->  f_meas        |  force law -> f_d             |
+  |  MR damper at floor 1         | -------------------------------> |  voltage law -> v             |
+  |                               | <------------------------------- |                               |
+  +-------------------------------+   v            <-  v             +-------------------------------+
+          ^ f_act  <-  f_d  (ideal active, damperModel = 0)  or  f_sa  (ideal semi-active)
+</pre>
+<p>At each communication point t_k: read the plant's outputs, set the controller's inputs, read the
+controller's v, set the plant's v, then doStep both from t_k to t_k + h (h = 1 ms).</p>
+"#;
