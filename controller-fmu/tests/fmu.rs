@@ -204,3 +204,45 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
     assert_eq!(allocs, 0, "{allocs} allocations in 500 steps (fmi2SetReal, fmi2GetReal, fmi2DoStep)");
     unsafe { fmi2FreeFMUstate(c.c, &mut s) };
 }
+
+#[test]
+fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
+    let c = instantiate("serial");
+    assert_eq!(c.init(), fmi2OK);
+    let mut s: fmi2FMUstate = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(c.c, &mut s) }, fmi2OK);
+    let mut size = 0;
+    assert_eq!(unsafe { fmi2SerializedFMUstateSize(c.c, s, &mut size) }, fmi2OK);
+    let mut bytes = vec![0 as fmi2Byte; size];
+    assert_eq!(unsafe { fmi2SerializeFMUstate(c.c, s, bytes.as_mut_ptr(), size) }, fmi2OK);
+    let deser = |b: &[fmi2Byte]| {
+        let mut out: fmi2FMUstate = null_mut();
+        let st = unsafe { fmi2DeSerializeFMUstate(c.c, b.as_ptr(), b.len(), &mut out) };
+        if !out.is_null() {
+            unsafe { fmi2FreeFMUstate(c.c, &mut out) };
+        }
+        st
+    };
+    assert_eq!(deser(&bytes), fmi2OK, "the round trip works");
+    for n in [0, 8, size / 2, size - 1] {
+        assert_eq!(deser(&bytes[..n]), fmi2Error, "truncated to {n} bytes");
+    }
+    let mut bad = bytes.clone();
+    bad[size - 20] ^= 0x10;
+    assert_eq!(deser(&bad), fmi2Error);
+    assert!(c.err().contains("checksum"), "{}", c.err());
+    // Another FMU's state (the plant's identifier) is refused by name.
+    let foreign = fmi2_export::state::Snapshot {
+        tag: fmi2_export::state::SNAPSHOT_TAG,
+        machine: 2,
+        outputs_stale: false,
+        time: 0.0,
+        values: vec![0.0; 10],
+        model: vec![0.0],
+    }
+    .serialize("IsolatedStructure", "{00000000-0000-0000-0000-000000000000}");
+    let foreign: Vec<fmi2Byte> = foreign.into_iter().map(|b| b as fmi2Byte).collect();
+    assert_eq!(deser(&foreign), fmi2Error);
+    assert!(c.err().contains("belongs to FMU \"IsolatedStructure\""), "{}", c.err());
+    unsafe { fmi2FreeFMUstate(c.c, &mut s) };
+}
