@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{a814fb8c-ab09-75fc-3a74-d17938e619be}" description="4-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;four_story_lab&quot;: Four-story base-isolated lab model of Sakai, Terasawa and Sano (1.62/4.55/7.43/9.35 Hz))" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{3be046ca-55df-7236-0e6b-01282688b9d4}" description="4-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;four_story_lab&quot;: Four-story base-isolated lab model of Sakai, Terasawa and Sano (1.62/4.55/7.43/9.35 Hz))" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="IsolatedStructure" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -170,7 +170,7 @@
       <Real unit="1/s" min="0" start="190"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="vMax" valueReference="34" description="Voltage saturation: the applied voltage is v clipped to [0, vMax] (2.25 V for Spencer&apos;s damper)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vMax" valueReference="34" description="Voltage saturation: the damper sees v clipped to [0, vMax] (1.25 V for the paper&apos;s LuGre damper; use 2.25 V for Spencer&apos;s damper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0" start="1.25"/>
     </ScalarVariable>
     <!-- index 36 -->
@@ -178,7 +178,7 @@
       <Real min="0.00000000000001" max="0.1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="absTol" valueReference="36" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (1 mm, 10 mm/s, damper&apos;s own)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="absTol" valueReference="36" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (displacements 1 mm, velocities 10 mm/s, the damper model&apos;s own for its states)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0000000000000001" max="1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 38 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{607e72b3-99e6-b783-754a-b8ca8d00a6ff}" description="10-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;ten_story_lab&quot;: Ten-story lab-scale base-isolated shear building with the paper&apos;s isolation layer)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="IsolatedStructure" guid="{ffc29b64-6997-42eb-6548-436365196bd2}" description="10-story base-isolated shear building with an MR damper at the isolation layer (structure &quot;ten_story_lab&quot;: Ten-story lab-scale base-isolated shear building with the paper&apos;s isolation layer)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="IsolatedStructure" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -242,7 +242,7 @@
       <Real unit="1/s" min="0" start="190"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="vMax" valueReference="52" description="Voltage saturation: the applied voltage is v clipped to [0, vMax] (2.25 V for Spencer&apos;s damper)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="vMax" valueReference="52" description="Voltage saturation: the damper sees v clipped to [0, vMax] (1.25 V for the paper&apos;s LuGre damper; use 2.25 V for Spencer&apos;s damper)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="V" min="0" start="1.25"/>
     </ScalarVariable>
     <!-- index 54 -->
@@ -250,7 +250,7 @@
       <Real min="0.00000000000001" max="0.1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="absTol" valueReference="54" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (1 mm, 10 mm/s, damper&apos;s own)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="absTol" valueReference="54" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (displacements 1 mm, velocities 10 mm/s, the damper model&apos;s own for its states)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0000000000000001" max="1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 56 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamper" guid="{a645ed27-a7ac-f327-3b7d-e2e5b70e8bd5}" description="MR damper alone (modified LuGre or Spencer Bouc-Wen), driven by piston displacement, velocity and voltage, for damper characterization" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamper" guid="{e640fdcf-d7a4-b70d-65c3-27914c75a222}" description="MR damper alone (modified LuGre or Spencer Bouc-Wen), driven by piston displacement, velocity and voltage, for damper characterization" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamper" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -123,7 +123,7 @@
       <Real min="0.00000000000001" max="0.1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="absTol" valueReference="23" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (10 mm for the piston, the damper model&apos;s own for its states)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="absTol" valueReference="23" description="Integrator: absolute tolerance, relative to each state&apos;s typical magnitude (displacements 1 mm, velocities 10 mm/s, the damper model&apos;s own for its states)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0000000000000001" max="1" start="0.0000000001"/>
     </ScalarVariable>
     <!-- index 25 -->

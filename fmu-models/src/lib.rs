@@ -9,6 +9,7 @@
 
 pub mod controller;
 pub mod damper;
+pub mod damper_parameters;
 pub mod plant;
 
 /// The coupled system of SPEC section 4, drawn for the FMUs' documentation pages (HTML `<pre>`).

@@ -33,5 +33,8 @@ plant.x[i] -> ctrl.x[i],  plant.xd[i] -> ctrl.xd[i],  plant.f -> ctrl.f_meas,  c
 ideal active: ctrl.f_d -> plant.f_act (damperModel = 0);  ideal semi-active: ctrl.f_sa -> plant.f_act
 </pre>
 "#;
-    fmi2_export::description::documentation_html(info, &format!("{intro}{}", crate::CONNECTION_DIAGRAM))
+    fmi2_export::description::documentation_html(
+        info,
+        &format!("{intro}{}", crate::CONNECTION_DIAGRAM),
+    )
 }

@@ -146,17 +146,8 @@ impl MrDamperControllerFmu {
 
 impl Model for MrDamperControllerFmu {
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
-        let structure = match resources
-            .map(|r| r.join(STRUCTURE_RESOURCE))
-            .filter(|p| p.exists())
-        {
-            Some(path) => {
-                let text = std::fs::read_to_string(&path)
-                    .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-                StructureFile::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?
-            }
-            None => StructureFile::four_story_lab(),
-        };
+        let structure =
+            crate::damper_parameters::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
         Ok(Self::for_structure(&structure))
     }
 

@@ -62,22 +62,21 @@ pub struct Layout {
 }
 
 pub fn units() -> Vec<Unit> {
-    let u = |name, kg, m, s, a| Unit { name, kg, m, s, a };
-    vec![
-        u("m", 0, 1, 0, 0),
-        u("m/s", 0, 1, -1, 0),
-        u("kg", 1, 0, 0, 0),
-        u("N", 1, 1, -2, 0),
-        u("N/m", 1, 0, -2, 0),
-        u("N.s/m", 1, 0, -1, 0),
-        u("N.s/m2", 1, -1, -1, 0),
-        u("V", 1, 2, -3, -1),
-        u("N/V", 0, -1, 1, 1),
-        u("N/(m.V)", 0, -2, 1, 1),
-        u("N.s/(m.V)", 0, -2, 2, 1),
-        u("Hz", 0, 0, -1, 0),
-        u("s4/m2", 0, -2, 4, 0),
-    ]
+    crate::damper_parameters::units(&[
+        "m",
+        "m/s",
+        "kg",
+        "N",
+        "N/m",
+        "N.s/m",
+        "N.s/m2",
+        "V",
+        "N/V",
+        "N/(m.V)",
+        "N.s/(m.V)",
+        "Hz",
+        "s4/m2",
+    ])
 }
 
 pub fn force_law_type() -> EnumerationType {

@@ -26,7 +26,7 @@ pub mod docs;
 pub mod variables;
 
 use fmi2_export::{Logger, Model, ModelInfo, StepOutcome};
-use semiactive::damper::{BoucWenParams, Damper, LuGreParams, MAX_DAMPER_STATES};
+use semiactive::damper::{Damper, MAX_DAMPER_STATES};
 use semiactive::integrator::Dopri5;
 use semiactive::params::within;
 use std::path::Path;
@@ -76,46 +76,17 @@ impl MrDamperFmu {
     fn config(&self, v: &[f64]) -> Result<Config, String> {
         let l = &self.layout;
         let get = |vr: u32| v[vr as usize];
-        let damper = match get(l.damper_model) as i64 {
-            1 => Damper::LuGre(LuGreParams {
-                sigma0a: get(l.sigma0a),
-                sigma0b: get(l.sigma0b),
-                sigma1: get(l.sigma1),
-                sigma2a: get(l.sigma2a),
-                sigma2b: get(l.sigma2b),
-                fc: get(l.fc),
-            }),
-            2 => {
-                let b = &l.bw;
-                Damper::BoucWen(BoucWenParams {
-                    c0a: get(b.c0a),
-                    c0b: get(b.c0b),
-                    k0: get(b.k0),
-                    c1a: get(b.c1a),
-                    c1b: get(b.c1b),
-                    k1: get(b.k1),
-                    x0: get(b.x0),
-                    alpha_a: get(b.alpha_a),
-                    alpha_b: get(b.alpha_b),
-                    gamma: get(b.gamma),
-                    beta: get(b.beta),
-                    a: get(b.a),
-                    n: get(b.n),
-                    eta: get(b.eta),
-                })
-            }
-            other => {
-                return Err(format!(
-                "parameter \"damperModel\" = {other} is outside its allowed range [1, 2] (1 LuGre, 2 Bouc-Wen)"
-            ))
-            }
-        };
+        let damper = l.damper.damper(
+            v,
+            get(l.damper_model) as i64,
+            "[1, 2] (1 LuGre, 2 Bouc-Wen)",
+        )?;
         damper.validate().map_err(|e| e.to_string())?;
         let config = Config {
             damper,
-            v_max: get(l.v_max),
-            rel_tol: get(l.rel_tol),
-            abs_tol: get(l.abs_tol),
+            v_max: get(l.damper.v_max),
+            rel_tol: get(l.damper.rel_tol),
+            abs_tol: get(l.damper.abs_tol),
         };
         within("vMax", config.v_max, 0.0, f64::INFINITY).map_err(|e| e.to_string())?;
         within("relTol", config.rel_tol, 1e-14, 0.1).map_err(|e| e.to_string())?;

@@ -35,5 +35,8 @@ the values there computed with the inputs held over the step just taken (the sen
 previous voltage), so no output depends directly on an input. The FMU supports fmi2Get/SetFMUstate and
 their serialization; directional and input/output derivatives are not supported.</p>
 "#;
-    fmi2_export::description::documentation_html(info, &format!("{intro}{}", crate::CONNECTION_DIAGRAM))
+    fmi2_export::description::documentation_html(
+        info,
+        &format!("{intro}{}", crate::CONNECTION_DIAGRAM),
+    )
 }

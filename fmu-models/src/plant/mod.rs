@@ -9,7 +9,6 @@ pub mod docs;
 pub mod variables;
 
 use fmi2_export::{Logger, Model, ModelInfo, StepOutcome};
-use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
 use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use std::path::Path;
@@ -55,44 +54,18 @@ impl IsolatedStructure {
             l.c.indices().map(|i| v[i]).collect(),
         )
         .map_err(|e| e.to_string())?;
-        let damper = match get(l.damper_model) as i64 {
-            0 => Damper::None,
-            1 => Damper::LuGre(LuGreParams {
-                sigma0a: get(l.sigma0a),
-                sigma0b: get(l.sigma0b),
-                sigma1: get(l.sigma1),
-                sigma2a: get(l.sigma2a),
-                sigma2b: get(l.sigma2b),
-                fc: get(l.fc),
-            }),
-            2 => {
-                let b = &l.bw;
-                Damper::BoucWen(BoucWenParams {
-                    c0a: get(b.c0a),
-                    c0b: get(b.c0b),
-                    k0: get(b.k0),
-                    c1a: get(b.c1a),
-                    c1b: get(b.c1b),
-                    k1: get(b.k1),
-                    x0: get(b.x0),
-                    alpha_a: get(b.alpha_a),
-                    alpha_b: get(b.alpha_b),
-                    gamma: get(b.gamma),
-                    beta: get(b.beta),
-                    a: get(b.a),
-                    n: get(b.n),
-                    eta: get(b.eta),
-                })
-            }
-            other => return Err(format!("parameter \"damperModel\" = {other} is outside its allowed range [0, 2] (0 none, 1 LuGre, 2 Bouc-Wen)")),
-        };
+        let damper = l.damper.damper(
+            v,
+            get(l.damper_model) as i64,
+            "[0, 2] (0 none, 1 LuGre, 2 Bouc-Wen)",
+        )?;
         let config = PlantConfig {
             building,
             damper,
             isolation_locked: get(l.isolation_locked) != 0.0,
-            v_max: get(l.v_max),
-            rel_tol: get(l.rel_tol),
-            abs_tol: get(l.abs_tol),
+            v_max: get(l.damper.v_max),
+            rel_tol: get(l.damper.rel_tol),
+            abs_tol: get(l.damper.abs_tol),
         };
         config.validate().map_err(|e| e.to_string())?;
         Ok(config)
@@ -129,17 +102,8 @@ impl IsolatedStructure {
 
 impl Model for IsolatedStructure {
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
-        let structure = match resources
-            .map(|r| r.join(STRUCTURE_RESOURCE))
-            .filter(|p| p.exists())
-        {
-            Some(path) => {
-                let text = std::fs::read_to_string(&path)
-                    .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-                StructureFile::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?
-            }
-            None => StructureFile::four_story_lab(),
-        };
+        let structure =
+            crate::damper_parameters::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
         Ok(Self::for_structure(&structure))
     }
 

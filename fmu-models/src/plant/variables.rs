@@ -2,29 +2,9 @@
 //! orders the FMU's variables (SPEC section 3). [`describe`] builds the table and returns the
 //! value references the model uses, so the XML and the dispatch cannot disagree.
 
+use crate::damper_parameters::{self, DamperVrs};
 use fmi2_export::{DefaultExperiment, EnumerationType, ModelInfo, Unit, VariableTable, VrRange};
-use semiactive::damper::{BoucWenParams, LuGreParams};
-use semiactive::plant::{DEFAULT_ABS_TOL, DEFAULT_REL_TOL};
 use semiactive::structure::{StructureFile, MAX_STORIES};
-
-/// Value references of the Bouc-Wen parameters.
-#[derive(Clone, Debug)]
-pub struct BoucWenVrs {
-    pub c0a: u32,
-    pub c0b: u32,
-    pub k0: u32,
-    pub c1a: u32,
-    pub c1b: u32,
-    pub k1: u32,
-    pub x0: u32,
-    pub alpha_a: u32,
-    pub alpha_b: u32,
-    pub gamma: u32,
-    pub beta: u32,
-    pub a: u32,
-    pub n: u32,
-    pub eta: u32,
-}
 
 /// Value references of every variable the model reads or writes.
 #[derive(Clone, Debug)]
@@ -34,16 +14,8 @@ pub struct Layout {
     pub c: VrRange,
     pub isolation_locked: u32,
     pub damper_model: u32,
-    pub sigma0a: u32,
-    pub sigma0b: u32,
-    pub sigma1: u32,
-    pub sigma2a: u32,
-    pub sigma2b: u32,
-    pub fc: u32,
-    pub bw: BoucWenVrs,
-    pub v_max: u32,
-    pub rel_tol: u32,
-    pub abs_tol: u32,
+    /// The damper, voltage-saturation and integrator parameters.
+    pub damper: DamperVrs,
     pub ag: u32,
     pub v: u32,
     pub f_act: u32,
@@ -56,23 +28,22 @@ pub struct Layout {
     pub base_shear: u32,
 }
 
-/// SI units used by this FMU (exponents of kg, m, s, A).
+/// SI units used by this FMU.
 pub fn units() -> Vec<Unit> {
-    let u = |name, kg, m, s, a| Unit { name, kg, m, s, a };
-    vec![
-        u("m", 0, 1, 0, 0),
-        u("m/s", 0, 1, -1, 0),
-        u("m/s2", 0, 1, -2, 0),
-        u("kg", 1, 0, 0, 0),
-        u("N", 1, 1, -2, 0),
-        u("N/m", 1, 0, -2, 0),
-        u("N.s/m", 1, 0, -1, 0),
-        u("V", 1, 2, -3, -1),
-        u("N/(m.V)", 0, -2, 1, 1),
-        u("N.s/(m.V)", 0, -2, 2, 1),
-        u("1/m2", 0, -2, 0, 0),
-        u("1/s", 0, 0, -1, 0),
-    ]
+    damper_parameters::units(&[
+        "m",
+        "m/s",
+        "m/s2",
+        "kg",
+        "N",
+        "N/m",
+        "N.s/m",
+        "V",
+        "N/(m.V)",
+        "N.s/(m.V)",
+        "1/m2",
+        "1/s",
+    ])
 }
 
 pub fn damper_model_type() -> EnumerationType {
@@ -99,8 +70,6 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
     assert!((1..=MAX_STORIES).contains(&n));
     let mut t = VariableTable::new();
     let dm = damper_model_type();
-    let lg = LuGreParams::TABLE_I_CONVERGED;
-    let bwp = BoucWenParams::SPENCER_1997;
 
     let m = t.parameter_array("m", Some("kg"), &structure.m, POS, |i| {
         format!("Mass of floor {i} (floor 1 is the isolation layer); must be > 0")
@@ -128,157 +97,7 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
         1,
         "Damper model: 0 none, 1 modified LuGre, 2 Spencer Bouc-Wen",
     );
-    let sigma0a = t.parameter(
-        "sigma0a",
-        Some("N/m"),
-        lg.sigma0a,
-        POS,
-        "LuGre: stiffness of the internal state z at 0 V (eq. 5); must be > 0",
-    );
-    let sigma0b = t.parameter(
-        "sigma0b",
-        Some("N/(m.V)"),
-        lg.sigma0b,
-        POS,
-        "LuGre: voltage-dependent stiffness of z (eq. 5); must be > 0",
-    );
-    let sigma1 = t.parameter(
-        "sigma1",
-        Some("N.s/m"),
-        lg.sigma1,
-        POS,
-        "LuGre: damping of z' (eq. 5); must be > 0",
-    );
-    let sigma2a = t.parameter(
-        "sigma2a",
-        Some("N.s/m"),
-        lg.sigma2a,
-        POS,
-        "LuGre: viscous damping at 0 V (eq. 5); must be > 0",
-    );
-    let sigma2b = t.parameter(
-        "sigma2b",
-        Some("N.s/(m.V)"),
-        lg.sigma2b,
-        POS,
-        "LuGre: voltage-dependent viscous damping (eq. 5); must be > 0",
-    );
-    let fc = t.parameter(
-        "Fc",
-        Some("N"),
-        lg.fc,
-        POS,
-        "LuGre: Coulomb friction force at 0 V (eq. 6); must be > 0",
-    );
-    let bw = BoucWenVrs {
-        c0a: t.parameter(
-            "bw_c0a",
-            Some("N.s/m"),
-            bwp.c0a,
-            POS,
-            "Bouc-Wen: viscous damping c0 at 0 V; must be > 0",
-        ),
-        c0b: t.parameter(
-            "bw_c0b",
-            Some("N.s/(m.V)"),
-            bwp.c0b,
-            POS,
-            "Bouc-Wen: voltage-dependent part of c0",
-        ),
-        k0: t.parameter(
-            "bw_k0",
-            Some("N/m"),
-            bwp.k0,
-            POS,
-            "Bouc-Wen: stiffness k0 at large velocity",
-        ),
-        c1a: t.parameter(
-            "bw_c1a",
-            Some("N.s/m"),
-            bwp.c1a,
-            POS,
-            "Bouc-Wen: viscous damping c1 at 0 V (roll-off at low velocity); must be > 0",
-        ),
-        c1b: t.parameter(
-            "bw_c1b",
-            Some("N.s/(m.V)"),
-            bwp.c1b,
-            POS,
-            "Bouc-Wen: voltage-dependent part of c1",
-        ),
-        k1: t.parameter(
-            "bw_k1",
-            Some("N/m"),
-            bwp.k1,
-            POS,
-            "Bouc-Wen: accumulator stiffness k1",
-        ),
-        x0: t.parameter(
-            "bw_x0",
-            Some("m"),
-            bwp.x0,
-            (None, None),
-            "Bouc-Wen: initial displacement x0 of the accumulator spring k1",
-        ),
-        alpha_a: t.parameter(
-            "bw_alpha_a",
-            Some("N/m"),
-            bwp.alpha_a,
-            POS,
-            "Bouc-Wen: evolutionary stiffness alpha at 0 V",
-        ),
-        alpha_b: t.parameter(
-            "bw_alpha_b",
-            Some("N/(m.V)"),
-            bwp.alpha_b,
-            POS,
-            "Bouc-Wen: voltage-dependent part of alpha",
-        ),
-        gamma: t.parameter(
-            "bw_gamma",
-            Some("1/m2"),
-            bwp.gamma,
-            POS,
-            "Bouc-Wen: hysteresis shape parameter gamma",
-        ),
-        beta: t.parameter(
-            "bw_beta",
-            Some("1/m2"),
-            bwp.beta,
-            POS,
-            "Bouc-Wen: hysteresis shape parameter beta",
-        ),
-        a: t.parameter(
-            "bw_A",
-            None,
-            bwp.a,
-            POS,
-            "Bouc-Wen: hysteresis parameter A (dimensionless); must be > 0",
-        ),
-        n: t.parameter(
-            "bw_n",
-            None,
-            bwp.n,
-            (Some(1.0), Some(10.0)),
-            "Bouc-Wen: hysteresis exponent n (dimensionless)",
-        ),
-        eta: t.parameter(
-            "bw_eta",
-            Some("1/s"),
-            bwp.eta,
-            POS,
-            "Bouc-Wen: rate of the first-order lag u' = -eta (u - v); must be > 0",
-        ),
-    };
-    let v_max = t.parameter("vMax", Some("V"), LuGreParams::V_MAX, POS, "Voltage saturation: the applied voltage is v clipped to [0, vMax] (2.25 V for Spencer's damper)");
-    let rel_tol = t.parameter(
-        "relTol",
-        None,
-        DEFAULT_REL_TOL,
-        (Some(1e-14), Some(0.1)),
-        "Integrator: relative tolerance of the adaptive Dormand-Prince 5(4) solver inside doStep",
-    );
-    let abs_tol = t.parameter("absTol", None, DEFAULT_ABS_TOL, (Some(1e-16), Some(1.0)), "Integrator: absolute tolerance, relative to each state's typical magnitude (1 mm, 10 mm/s, damper's own)");
+    let damper = damper_parameters::add(&mut t);
 
     let ag = t.input(
         "ag",
@@ -333,16 +152,7 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
         c,
         isolation_locked,
         damper_model,
-        sigma0a,
-        sigma0b,
-        sigma1,
-        sigma2a,
-        sigma2b,
-        fc,
-        bw,
-        v_max,
-        rel_tol,
-        abs_tol,
+        damper,
         ag,
         v,
         f_act,
