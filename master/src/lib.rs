@@ -8,6 +8,7 @@ pub mod plots;
 pub mod report;
 pub mod ssp;
 pub mod study;
+pub mod sweep;
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};

@@ -123,6 +123,35 @@ enum Command {
         #[arg(long, default_value = "out/run.csv")]
         out: PathBuf,
     },
+    /// Run the study over many ground motions (seeds, PGA scaling) and parameter sets, in parallel
+    /// on all cores: one CSV row per (motion, parameter set, case)
+    Sweep {
+        #[command(flatten)]
+        motion: MotionArgs,
+        #[command(flatten)]
+        fmus: FmuArgs,
+        /// Seeds of the built-in excitations, one motion per seed
+        #[arg(long, value_delimiter = ',', default_value = "1")]
+        seeds: Vec<u64>,
+        /// PGAs to scale each motion to [m/s2]
+        #[arg(long, value_delimiter = ',')]
+        pgas: Vec<f64>,
+        /// Swept plant parameter NAME=V1,V2,... (repeatable), e.g. Fc=5,7.25,10
+        #[arg(long = "sweep-param", value_name = "NAME=V1,V2,...")]
+        sweep_param: Vec<String>,
+        /// Swept controller parameter NAME=V1,V2,... (repeatable), e.g. rho=0.05,0.1
+        #[arg(long = "sweep-ctrl", value_name = "NAME=V1,V2,...")]
+        sweep_ctrl: Vec<String>,
+        /// Cases to run (letters)
+        #[arg(long, default_value = "abcdefghij")]
+        cases: String,
+        /// Worker threads [default: all cores]
+        #[arg(long)]
+        threads: Option<usize>,
+        /// Output CSV
+        #[arg(long, default_value = "out/sweep.csv")]
+        out: PathBuf,
+    },
     /// SSP 1.0 system file of the coupled FMUs: write one, or run one with this master
     Ssp {
         #[command(subcommand)]
@@ -155,6 +184,37 @@ enum Command {
         #[arg(long, default_value = "out/tuning")]
         out: PathBuf,
     },
+}
+
+#[allow(clippy::too_many_arguments)]
+fn sweep_cmd(motion: MotionArgs, fmus: FmuArgs, seeds: Vec<u64>, pgas: Vec<f64>, sweep_param: Vec<String>, sweep_ctrl: Vec<String>, cases: String, threads_n: Option<usize>, out: PathBuf) -> Result<(), String> {
+    use master::sweep::{self, Axis, Target};
+    let unit = motion::parse_unit(&motion.unit)?;
+    let mut motions = vec![];
+    for &seed in &seeds {
+        let req = MotionRequest { motion: &motion.motion, unit, pga: None, duration: motion.duration, seed, rms: motion.rms, h: motion.step };
+        let mut m = motion::load(&req, &repo())?;
+        if seeds.len() > 1 {
+            m.name = format!("{} seed {seed}", motion.motion);
+        }
+        motions.extend(if pgas.is_empty() { vec![m] } else { sweep::pga_scaled(&m, &pgas) });
+    }
+    let axes = sweep_param
+        .iter()
+        .map(|s| Axis::parse(Target::Plant, s))
+        .chain(sweep_ctrl.iter().map(|s| Axis::parse(Target::Controller, s)))
+        .collect::<Result<Vec<_>, _>>()?;
+    let cases: Vec<Case> = cases.chars().map(|c| Case::from_letter(c).ok_or(format!("unknown case \"{c}\" (use a-j)"))).collect::<Result<_, _>>()?;
+    let cfg = study_config(&fmus, vec![], motion.step)?;
+    let sets = sweep::parameter_grid(&axes);
+    let t0 = std::time::Instant::now();
+    let rows = sweep::sweep(&cfg, &motions, &sets, &cases, threads_n.unwrap_or_else(threads));
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    sweep::write_csv(&rows, cfg.stories, &out)?;
+    println!("{} runs ({} motions x {} parameter sets x {} cases) in {:.2} s; results in {}", rows.len(), motions.len(), sets.len(), cases.len(), t0.elapsed().as_secs_f64(), out.display());
+    Ok(())
 }
 
 #[derive(Subcommand)]
@@ -452,6 +512,7 @@ fn main() -> ExitCode {
         }
         Command::Study { motion, fmus, cases, out, decimation } => study(motion, fmus, cases, out, decimation),
         Command::Run { motion, fmus, connect, record, decimation, out } => run(motion, fmus, connect, record, decimation, out),
+        Command::Sweep { motion, fmus, seeds, pgas, sweep_param, sweep_ctrl, cases, threads, out } => sweep_cmd(motion, fmus, seeds, pgas, sweep_param, sweep_ctrl, cases, threads, out),
         Command::Ssp { cmd: SspCmd::Write { fmus, stop_time, out } } => parse_assignments(&fmus.param).and_then(|p| {
             let opts = master::ssp::WriteOptions {
                 plant_fmu: fmus.plant.clone(),

@@ -1,0 +1,120 @@
+//! Shared set-up of the criterion benchmarks in `benches/benches/`: the in-process models
+//! configured as the FMUs' defaults, a realistic excitation, and controller inputs recorded from
+//! the plant's response to it.
+
+use semiactive::controller::{ControllerConfig, ControllerInputs, ForceLaw, MrDamperController};
+use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
+use semiactive::excitation::BandLimitedRandom;
+use semiactive::inverse::VoltageLaw;
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL};
+use semiactive::structure::{ShearBuilding, StructureFile};
+use std::path::PathBuf;
+
+/// The repository root (benches run with the package directory as working directory).
+pub fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+}
+
+/// The packed FMUs of `cargo run --release -p packer` (in target/fmu, or in $BENCH_FMU_DIR: copy
+/// them there to keep a concurrent packer run from replacing them during the benchmarks), or a
+/// panic that says how to build them.
+pub fn fmus() -> (PathBuf, PathBuf) {
+    let dir = std::env::var_os("BENCH_FMU_DIR").map_or_else(|| repo().join("target/fmu"), PathBuf::from);
+    let p = dir.join("IsolatedStructure.fmu");
+    let c = dir.join("MRDamperController.fmu");
+    for f in [&p, &c] {
+        assert!(f.is_file(), "{} is missing: run `cargo run --release -p packer` first", f.display());
+    }
+    (p, c)
+}
+
+/// The built-in band-limited random ground acceleration (0-20 Hz, 0.5 m/s2 RMS, seed 1) over
+/// `duration` seconds at 1 kHz. Its components have periods dividing the duration, so cycling
+/// through the samples is a continuous signal.
+pub fn excitation(duration: f64) -> Vec<f64> {
+    BandLimitedRandom { duration, ..BandLimitedRandom::default() }.samples()
+}
+
+pub fn four_story() -> ShearBuilding {
+    StructureFile::four_story_lab().building().unwrap()
+}
+
+/// An N-story lab-scale building: the four-story model's isolation layer under N - 1 equal
+/// stories whose stiffness tapers with height (like structures/ten_story_lab.toml).
+pub fn building(n: usize) -> ShearBuilding {
+    if n == 4 {
+        return four_story();
+    }
+    let mut m = vec![1.38];
+    let mut k = vec![0.89e3];
+    let mut c = vec![7.585];
+    for i in 1..n {
+        let taper = 1.0 - 0.5 * (i - 1) as f64 / (n - 1) as f64;
+        m.push(1.2);
+        k.push(6.0e3 * taper);
+        c.push(0.40 * taper);
+    }
+    ShearBuilding::new(m, k, c).unwrap()
+}
+
+/// `none`, `lugre` (Table I converged) or `bouc_wen` (Spencer 1997).
+pub fn damper(name: &str) -> Damper {
+    match name {
+        "none" => Damper::None,
+        "lugre" => Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+        "bouc_wen" => Damper::BoucWen(BoucWenParams::SPENCER_1997),
+        _ => panic!("unknown damper {name}"),
+    }
+}
+
+/// The plant FMU's defaults (default tolerances) with `damper`.
+pub fn plant(damper: Damper) -> IsolatedPlant {
+    let v_max = if matches!(damper, Damper::BoucWen(_)) { 2.25 } else { LuGreParams::V_MAX };
+    IsolatedPlant::new(PlantConfig {
+        building: four_story(),
+        damper,
+        isolation_locked: false,
+        v_max,
+        rel_tol: DEFAULT_REL_TOL,
+        abs_tol: DEFAULT_ABS_TOL,
+    })
+    .unwrap()
+}
+
+/// The controller FMU's defaults with `force_law`, `voltage_law`, on the N-story `design_model`.
+pub fn controller(design_model: ShearBuilding, force_law: ForceLaw, voltage_law: VoltageLaw) -> MrDamperController {
+    let mut cfg = ControllerConfig { design_model, force_law, ..ControllerConfig::default() };
+    cfg.voltage.law = voltage_law;
+    MrDamperController::new(cfg).unwrap()
+}
+
+/// One sample of the controller's inputs.
+#[derive(Clone, Debug)]
+pub struct Sample {
+    pub x: Vec<f64>,
+    pub xd: Vec<f64>,
+    pub f: f64,
+}
+
+impl Sample {
+    pub fn inputs(&self) -> ControllerInputs<'_> {
+        ControllerInputs { x: &self.x, xd: &self.xd, f_meas: self.f, v_meas: 0.0 }
+    }
+}
+
+/// The four-story plant with the LuGre damper at 0.5 V under `ag`: its outputs x, xd, f at every
+/// communication point (what the controller sees in the study).
+pub fn recorded_samples(ag: &[f64]) -> Vec<Sample> {
+    let mut p = plant(damper("lugre"));
+    let n = p.stories();
+    let mut out = PlantOutputs::zeros(n);
+    let mut scratch = vec![0.0; p.dim()];
+    let mut rec = Vec::with_capacity(ag.len());
+    for &a in ag {
+        let u = PlantInputs { ag: a, v: 0.5, f_act: 0.0 };
+        p.step(&u, 1e-3).unwrap();
+        p.outputs(&u, &mut out, &mut scratch);
+        rec.push(Sample { x: out.x.clone(), xd: out.xd.clone(), f: out.f });
+    }
+    rec
+}
