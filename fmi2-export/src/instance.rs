@@ -399,6 +399,9 @@ impl<M: Model + Clone> Instance<M> {
         match self.model.do_step(&mut self.values, t, h, &self.log) {
             StepOutcome::Done => {
                 self.time = t + h;
+                // A feedthrough model's outputs at t + h depend on the inputs the master sets
+                // next: compute them when they are read (at most once per step).
+                self.outputs_stale |= M::OUTPUTS_DEPEND_ON_INPUTS;
                 fmi2OK
             }
             StepOutcome::Discard(why) => {

@@ -43,6 +43,11 @@ pub enum StepOutcome {
 /// value reference, laid out by the model's [`VariableTable`]); the model reads its parameters and
 /// inputs from it and writes its outputs and calculated parameters into it.
 pub trait Model: Sized + Send + 'static {
+    /// Whether outputs depend directly on inputs (declared feedthrough). Such a model's outputs
+    /// are recomputed lazily by [`Model::update_outputs`] when read after a step or after inputs
+    /// changed, so its doStep need not compute them.
+    const OUTPUTS_DEPEND_ON_INPUTS: bool = false;
+
     /// Build the description and a model for the FMU's resources folder (`None`: the built-in
     /// default configuration). Called at fmi2Instantiate and by the packaging tool.
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String>;

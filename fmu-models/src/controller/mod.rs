@@ -28,7 +28,6 @@ pub const STRUCTURE_RESOURCE: &str = "structure.toml";
 pub struct MrDamperControllerFmu {
     layout: Layout,
     controller: Option<MrDamperController>,
-    out: ControllerOutputs,
 }
 
 impl MrDamperControllerFmu {
@@ -39,7 +38,6 @@ impl MrDamperControllerFmu {
             MrDamperControllerFmu {
                 layout,
                 controller: None,
-                out: ControllerOutputs::default(),
             },
         )
     }
@@ -120,7 +118,6 @@ impl MrDamperControllerFmu {
         };
         let mut o = ControllerOutputs::default();
         c.outputs(&self.inputs(values), &mut o);
-        self.out = o;
         let l = &self.layout;
         for (vr, x) in [
             (l.v, o.v),
@@ -145,6 +142,8 @@ impl MrDamperControllerFmu {
 }
 
 impl Model for MrDamperControllerFmu {
+    const OUTPUTS_DEPEND_ON_INPUTS: bool = true;
+
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
         let structure =
             crate::damper_parameters::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
@@ -181,16 +180,15 @@ impl Model for MrDamperControllerFmu {
     }
 
     fn do_step(&mut self, values: &mut [f64], _t: f64, h: f64, _log: &Logger) -> StepOutcome {
-        // The outputs at t (what the master read) from the inputs held over the step.
-        self.compute_outputs(values);
-        let v = self.out.v;
+        // The export layer has refreshed the outputs at t from the inputs held over the step, so
+        // v is what the master read; the outputs at t + h are computed when next read
+        // (OUTPUTS_DEPEND_ON_INPUTS), from the inputs the master sets there.
+        let v = values[self.layout.v as usize];
         let inputs = self.inputs(values);
         let Some(c) = self.controller.as_mut() else {
             return StepOutcome::Discard("the controller is not initialized".into());
         };
         c.advance(&inputs, v, h);
-        // Outputs at t + h with the inputs still held; the master's next fmi2Set* refreshes them.
-        self.compute_outputs(values);
         StepOutcome::Done
     }
 
