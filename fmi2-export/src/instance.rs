@@ -81,6 +81,38 @@ pub mod allowed {
     pub const OUTPUT_DERIVATIVES: &[S] = &[S::StepComplete, S::StepFailed, S::Terminated, S::Error];
 }
 
+/// What fmi2Get/Set need to know of a variable, packed for the per-step fast path (the full
+/// [`Variable`] is consulted only to word an error).
+#[derive(Clone, Copy, Debug)]
+struct Access {
+    group: TypeGroup,
+    /// May be set in step mode (an input or a tunable parameter).
+    set_in_step: bool,
+    is_input: bool,
+    integral: bool,
+    lo: f64,
+    hi: f64,
+}
+
+impl Access {
+    fn of(v: &Variable) -> Access {
+        Access {
+            group: TypeGroup::of(&v.var_type),
+            set_in_step: settable(v, MachineState::StepComplete).is_ok(),
+            is_input: v.causality == Causality::Input,
+            integral: matches!(v.var_type, VarType::Integer | VarType::Enumeration { .. }),
+            lo: v.min.unwrap_or(f64::NEG_INFINITY),
+            hi: v.max.unwrap_or(f64::INFINITY),
+        }
+    }
+
+    /// The same verdict as [`Variable::accepts`], without touching the variable.
+    #[inline]
+    fn accepts(&self, x: f64) -> bool {
+        x.is_finite() && x >= self.lo && x <= self.hi && (!self.integral || x.fract() == 0.0)
+    }
+}
+
 /// Tells a live instance from a stray pointer handed back by an importer.
 pub const INSTANCE_TAG: u64 = 0x4d52_464d_5549_4e53; // "MRFMUINS"
 
@@ -91,6 +123,7 @@ pub struct Instance<M: Model> {
     pub log: Logger,
     pub state: MachineState,
     pub values: Vec<f64>,
+    access: Vec<Access>,
     pub model: M,
     pristine: M,
     pub time: f64,
@@ -138,6 +171,7 @@ impl<M: Model + Clone> Instance<M> {
         Ok(Instance {
             tag: INSTANCE_TAG,
             values: info.table.start_values(),
+            access: info.table.vars.iter().map(Access::of).collect(),
             info,
             guid: own,
             log,
@@ -317,9 +351,12 @@ impl<M: Model + Clone> Instance<M> {
         if let Err(s) = self.check_state(function, allowed::GET) {
             return s;
         }
-        for &vr in vrs {
-            if let Err(s) = self.typed_variable(function, vr, group) {
-                return s;
+        // Fast check; the slow path words the error.
+        if !vrs.iter().all(|&vr| self.access.get(vr as usize).is_some_and(|a| a.group == group)) {
+            for &vr in vrs {
+                if let Err(s) = self.typed_variable(function, vr, group) {
+                    return s;
+                }
             }
         }
         self.refresh_outputs();
@@ -340,6 +377,24 @@ impl<M: Model + Clone> Instance<M> {
     ) -> fmi2Status {
         if let Err(s) = self.check_state(function, allowed::SET) {
             return s;
+        }
+        // Fast path of a master's step: every value settable and acceptable, checked on the
+        // packed table; anything else goes through the full checks below, which word the error.
+        if self.state == S::StepComplete {
+            let mut inputs_changed = false;
+            let ok = vrs.iter().enumerate().all(|(i, &vr)| {
+                self.access.get(vr as usize).is_some_and(|a| {
+                    inputs_changed |= a.is_input;
+                    a.group == group && a.set_in_step && a.accepts(value(i))
+                })
+            });
+            if ok {
+                for (i, &vr) in vrs.iter().enumerate() {
+                    self.values[vr as usize] = value(i);
+                }
+                self.outputs_stale |= inputs_changed;
+                return fmi2OK;
+            }
         }
         let mut inputs_changed = false;
         for (i, &vr) in vrs.iter().enumerate() {
