@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{207676bc-25f1-05d9-d310-43461c2ec053}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{c6bcfb4b-01eb-4ada-5075-a990d1b53ae9}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -224,43 +224,43 @@
     </ScalarVariable>
     <!-- index 46 -->
     <ScalarVariable name="x[1]" valueReference="45" description="Measured displacement of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 47 -->
     <ScalarVariable name="x[2]" valueReference="46" description="Measured displacement of floor 2 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 48 -->
     <ScalarVariable name="x[3]" valueReference="47" description="Measured displacement of floor 3 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 49 -->
     <ScalarVariable name="x[4]" valueReference="48" description="Measured displacement of floor 4 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 50 -->
     <ScalarVariable name="xd[1]" valueReference="49" description="Measured velocity of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 51 -->
     <ScalarVariable name="xd[2]" valueReference="50" description="Measured velocity of floor 2 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 52 -->
     <ScalarVariable name="xd[3]" valueReference="51" description="Measured velocity of floor 3 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="xd[4]" valueReference="52" description="Measured velocity of floor 4 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 54 -->
     <ScalarVariable name="f_meas" valueReference="53" description="Measured damper force (sampled with the previous voltage)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real unit="N" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 55 -->
     <ScalarVariable name="v_meas" valueReference="54" description="Measured damper voltage (used by the identifier only when useMeasuredVoltage)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 56 -->
     <ScalarVariable name="v" valueReference="55" description="Command voltage for the damper, in [0, vMax]" causality="output" variability="continuous" initial="calculated">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{47cafbae-2e3c-c5c8-55c8-0305e2dc26b7}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{c0e18242-af76-a658-a397-7e9cf3000ad0}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -296,91 +296,91 @@
     </ScalarVariable>
     <!-- index 64 -->
     <ScalarVariable name="x[1]" valueReference="63" description="Measured displacement of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="x[2]" valueReference="64" description="Measured displacement of floor 2 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="x[3]" valueReference="65" description="Measured displacement of floor 3 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 67 -->
     <ScalarVariable name="x[4]" valueReference="66" description="Measured displacement of floor 4 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 68 -->
     <ScalarVariable name="x[5]" valueReference="67" description="Measured displacement of floor 5 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 69 -->
     <ScalarVariable name="x[6]" valueReference="68" description="Measured displacement of floor 6 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 70 -->
     <ScalarVariable name="x[7]" valueReference="69" description="Measured displacement of floor 7 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 71 -->
     <ScalarVariable name="x[8]" valueReference="70" description="Measured displacement of floor 8 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 72 -->
     <ScalarVariable name="x[9]" valueReference="71" description="Measured displacement of floor 9 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 73 -->
     <ScalarVariable name="x[10]" valueReference="72" description="Measured displacement of floor 10 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m" start="0"/>
+      <Real unit="m" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 74 -->
     <ScalarVariable name="xd[1]" valueReference="73" description="Measured velocity of floor 1 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 75 -->
     <ScalarVariable name="xd[2]" valueReference="74" description="Measured velocity of floor 2 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 76 -->
     <ScalarVariable name="xd[3]" valueReference="75" description="Measured velocity of floor 3 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 77 -->
     <ScalarVariable name="xd[4]" valueReference="76" description="Measured velocity of floor 4 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 78 -->
     <ScalarVariable name="xd[5]" valueReference="77" description="Measured velocity of floor 5 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 79 -->
     <ScalarVariable name="xd[6]" valueReference="78" description="Measured velocity of floor 6 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 80 -->
     <ScalarVariable name="xd[7]" valueReference="79" description="Measured velocity of floor 7 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 81 -->
     <ScalarVariable name="xd[8]" valueReference="80" description="Measured velocity of floor 8 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 82 -->
     <ScalarVariable name="xd[9]" valueReference="81" description="Measured velocity of floor 9 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 83 -->
     <ScalarVariable name="xd[10]" valueReference="82" description="Measured velocity of floor 10 relative to the ground" causality="input" variability="continuous">
-      <Real unit="m/s" start="0"/>
+      <Real unit="m/s" min="-100" max="100" start="0"/>
     </ScalarVariable>
     <!-- index 84 -->
     <ScalarVariable name="f_meas" valueReference="83" description="Measured damper force (sampled with the previous voltage)" causality="input" variability="continuous">
-      <Real unit="N" start="0"/>
+      <Real unit="N" min="-1000000000" max="1000000000" start="0"/>
     </ScalarVariable>
     <!-- index 85 -->
     <ScalarVariable name="v_meas" valueReference="84" description="Measured damper voltage (used by the identifier only when useMeasuredVoltage)" causality="input" variability="continuous">
-      <Real unit="V" start="0"/>
+      <Real unit="V" min="-1000" max="1000" start="0"/>
     </ScalarVariable>
     <!-- index 86 -->
     <ScalarVariable name="v" valueReference="85" description="Command voltage for the damper, in [0, vMax]" causality="output" variability="continuous" initial="calculated">

@@ -4,7 +4,8 @@
 #   2. pack the FMUs (target/fmu/*.fmu)
 #   3. cargo test for the workspace: physics, export layer through the C API, packed FMUs
 #      loaded by the `fmi` crate and compared bit for bit, committed model descriptions current
-#   4. the release-only identification tests (one hour of simulated time)
+#   4. the release-only identification tests (one hour of simulated time); the fixed-seed FMI
+#      call-sequence fuzzing campaign and a closed-loop run under valgrind memcheck
 #   5. pytest: fmpy validate + fmutool -check on every FMU, fmpy simulate, the FMUs against an
 #      independent SciPy reference, the controller design against SciPy/python-control
 set -euo pipefail
@@ -24,6 +25,9 @@ echo "cargo test: $rust_passed passed"
 
 echo "== release-only tests (the one-hour identification run is too slow in a debug build)"
 cargo test --release --quiet -p semiactive --test identification 2>&1 | tee target/cargo-test-release.log | grep -E '^test result'
+
+echo "== call-sequence fuzzing and a closed loop under valgrind memcheck (fixed seed)"
+bash scripts/fuzz.sh --ci
 
 echo "== pytest"
 "$PY" -m pytest -q tests/python

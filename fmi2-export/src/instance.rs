@@ -352,7 +352,11 @@ impl<M: Model + Clone> Instance<M> {
             return s;
         }
         // Fast check; the slow path words the error.
-        if !vrs.iter().all(|&vr| self.access.get(vr as usize).is_some_and(|a| a.group == group)) {
+        if !vrs.iter().all(|&vr| {
+            self.access
+                .get(vr as usize)
+                .is_some_and(|a| a.group == group)
+        }) {
             for &vr in vrs {
                 if let Err(s) = self.typed_variable(function, vr, group) {
                     return s;
@@ -443,6 +447,11 @@ impl<M: Model + Clone> Instance<M> {
             return self.fail(format!(
                 "fmi2DoStep: currentCommunicationPoint {t} does not match the FMU's time {} (steps must follow each other)",
                 self.time
+            ));
+        }
+        if !(t + h).is_finite() {
+            return self.fail(format!(
+                "fmi2DoStep: a step of {h} from {t} overflows the time"
             ));
         }
         if let Some(stop) = self.stop_time {

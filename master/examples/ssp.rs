@@ -81,13 +81,20 @@ enum Cmd {
 fn parse_assignments(list: &[String]) -> Result<Vec<(String, Value)>, String> {
     list.iter()
         .map(|s| {
-            let (k, v) = s.split_once('=').ok_or_else(|| format!("\"{s}\" is not NAME=VALUE"))?;
+            let (k, v) = s
+                .split_once('=')
+                .ok_or_else(|| format!("\"{s}\" is not NAME=VALUE"))?;
             let (k, v) = (k.trim().to_string(), v.trim());
             let value = match v {
                 "true" => Value::Boolean(true),
                 "false" => Value::Boolean(false),
-                v if !v.contains(['.', 'e', 'E']) && v.parse::<i32>().is_ok() => Value::Integer(v.parse().unwrap()),
-                v => Value::Real(v.parse().map_err(|_| format!("\"{v}\" (for {k}) is not a number"))?),
+                v if !v.contains(['.', 'e', 'E']) && v.parse::<i32>().is_ok() => {
+                    Value::Integer(v.parse().unwrap())
+                }
+                v => Value::Real(
+                    v.parse()
+                        .map_err(|_| format!("\"{v}\" (for {k}) is not a number"))?,
+                ),
             };
             Ok((k, value))
         })
@@ -100,20 +107,61 @@ fn repo() -> PathBuf {
 
 fn main_() -> Result<(), String> {
     match Cli::parse().cmd {
-        Cmd::Write { out, plant, controller, param, ctrl, stop_time } => {
-            let opts = WriteOptions { plant_fmu: plant, controller_fmu: controller, plant_parameters: parse_assignments(&param)?, controller_parameters: parse_assignments(&ctrl)?, stop_time };
+        Cmd::Write {
+            out,
+            plant,
+            controller,
+            param,
+            ctrl,
+            stop_time,
+        } => {
+            let opts = WriteOptions {
+                plant_fmu: plant,
+                controller_fmu: controller,
+                plant_parameters: parse_assignments(&param)?,
+                controller_parameters: parse_assignments(&ctrl)?,
+                stop_time,
+            };
             let w = write_ssp(&out, &opts)?;
-            println!("wrote {} ({} stories, vMax {}): {}", out.display(), w.stories, w.v_max, w.entries.join(", "));
+            println!(
+                "wrote {} ({} stories, vMax {}): {}",
+                out.display(),
+                w.stories,
+                w.v_max,
+                w.entries.join(", ")
+            );
         }
-        Cmd::Run { ssp, case, set, ssd, motion: m, unit, pga, duration, seed, rms, step, out } => {
+        Cmd::Run {
+            ssp,
+            case,
+            set,
+            ssd,
+            motion: m,
+            unit,
+            pga,
+            duration,
+            seed,
+            rms,
+            step,
+            out,
+        } => {
             let selection = case.map(String::from).or(set).or(ssd).unwrap_or_default();
-            let req = MotionRequest { motion: &m, unit: motion::parse_unit(&unit)?, pga, duration, seed, rms, h: step };
+            let req = MotionRequest {
+                motion: &m,
+                unit: motion::parse_unit(&unit)?,
+                pga,
+                duration,
+                seed,
+                rms,
+                h: step,
+            };
             let mut ag = motion::load(&req, &repo())?.ag;
             let n = ((duration / step) + 1e-9).floor() as usize + 1;
             ag.truncate(n);
             let rec = run_ssp(&ssp, &selection, &ag, step)?;
             if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
-                std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+                std::fs::create_dir_all(dir)
+                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
             }
             let io = |e: std::io::Error| format!("writing {}: {e}", out.display());
             let mut w = std::io::BufWriter::new(std::fs::File::create(&out).map_err(io)?);
@@ -123,7 +171,17 @@ fn main_() -> Result<(), String> {
                 writeln!(w, "{}", line.join(",")).map_err(io)?;
             }
             w.flush().map_err(io)?;
-            println!("ran {} ({}): {} rows -> {}", ssp.display(), if selection.is_empty() { "default" } else { &selection }, rec.rows.len(), out.display());
+            println!(
+                "ran {} ({}): {} rows -> {}",
+                ssp.display(),
+                if selection.is_empty() {
+                    "default"
+                } else {
+                    &selection
+                },
+                rec.rows.len(),
+                out.display()
+            );
         }
     }
     Ok(())

@@ -70,18 +70,36 @@ fn main() -> Result<(), String> {
     let unit = motion::parse_unit(&a.unit)?;
     let mut motions = Vec::new();
     let builtin = matches!(a.motion.as_str(), "random" | "kanai-tajimi");
-    let seeds = if builtin { a.seed.clone() } else { vec![a.seed[0]] };
+    let seeds = if builtin {
+        a.seed.clone()
+    } else {
+        vec![a.seed[0]]
+    };
     for (i, &seed) in seeds.iter().enumerate() {
-        let req = MotionRequest { motion: &a.motion, unit, pga: None, duration: a.duration, seed, rms: a.rms, h: a.step };
+        let req = MotionRequest {
+            motion: &a.motion,
+            unit,
+            pga: None,
+            duration: a.duration,
+            seed,
+            rms: a.rms,
+            h: a.step,
+        };
         let mut m = motion::load(&req, &repo)?;
         let base = a.motion_name.clone().unwrap_or_else(|| a.motion.clone());
-        m.name = if builtin && seeds.len() > 1 { format!("{base}-seed{seed}") } else { base };
+        m.name = if builtin && seeds.len() > 1 {
+            format!("{base}-seed{seed}")
+        } else {
+            base
+        };
         if i == 0 {
             if let Some(p) = &a.ag_out {
                 if let Some(d) = p.parent().filter(|d| !d.as_os_str().is_empty()) {
                     std::fs::create_dir_all(d).map_err(|e| format!("{}: {e}", d.display()))?;
                 }
-                let mut w = std::io::BufWriter::new(std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?);
+                let mut w = std::io::BufWriter::new(
+                    std::fs::File::create(p).map_err(|e| format!("{}: {e}", p.display()))?,
+                );
                 for v in &m.ag {
                     writeln!(w, "{v}").map_err(|e| e.to_string())?;
                 }
@@ -106,7 +124,11 @@ fn main() -> Result<(), String> {
         .chars()
         .map(|l| Case::from_letter(l).ok_or_else(|| format!("unknown case \"{l}\" (use a-j)")))
         .collect::<Result<_, _>>()?;
-    let cases = if cases.is_empty() { ALL_CASES.to_vec() } else { cases };
+    let cases = if cases.is_empty() {
+        ALL_CASES.to_vec()
+    } else {
+        cases
+    };
     let base = StudyConfig {
         plant_fmu: a.plant.clone(),
         controller_fmu: a.controller.clone(),
@@ -117,7 +139,9 @@ fn main() -> Result<(), String> {
         controller_parameters: vec![],
         v_max: 1.25,
     };
-    let threads = a.threads.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let threads = a
+        .threads
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     let t0 = Instant::now();
     let rows = sweep(&base, &motions, &sets, &cases, threads);
     let elapsed = t0.elapsed();
@@ -133,7 +157,13 @@ fn main() -> Result<(), String> {
         a.out.display()
     );
     for r in rows.iter().filter(|r| r.metrics.is_err()) {
-        eprintln!("  {} {} ({}): {}", r.motion, r.set.label(), r.case.letter(), r.metrics.as_ref().unwrap_err());
+        eprintln!(
+            "  {} {} ({}): {}",
+            r.motion,
+            r.set.label(),
+            r.case.letter(),
+            r.metrics.as_ref().unwrap_err()
+        );
     }
     if failed > 0 {
         return Err(format!("{failed} jobs failed"));

@@ -54,11 +54,46 @@ struct VarInfo {
     kind: VarKind,
 }
 
+/// Extracted FMU archives, shared by every instance of the same file (unchanged since it was
+/// extracted: same length and modification time), so a study of ten cases unzips each FMU once.
+static IMPORTS: std::sync::Mutex<
+    Vec<(
+        PathBuf,
+        u64,
+        std::time::SystemTime,
+        std::sync::Arc<Fmi2Import>,
+    )>,
+> = std::sync::Mutex::new(Vec::new());
+
+fn shared_import(name: &str, path: &Path) -> Result<std::sync::Arc<Fmi2Import>, String> {
+    let meta = std::fs::metadata(path)
+        .map_err(|e| format!("{name}: cannot read {}: {e}", path.display()))?;
+    let key = (
+        std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()),
+        meta.len(),
+        meta.modified().unwrap_or(std::time::UNIX_EPOCH),
+    );
+    let mut cache = IMPORTS.lock().unwrap_or_else(|p| p.into_inner());
+    if let Some(hit) = cache
+        .iter()
+        .find(|c| c.0 == key.0 && c.1 == key.1 && c.2 == key.2)
+    {
+        return Ok(hit.3.clone());
+    }
+    cache.retain(|c| c.0 != key.0);
+    crate::archive::check_archive(path).map_err(|e| format!("{name}: {e}"))?;
+    let import: Fmi2Import = fmi::import::from_path(path)
+        .map_err(|e| format!("{name}: cannot load {}: {e}", path.display()))?;
+    let import = std::sync::Arc::new(import);
+    cache.push((key.0, key.1, key.2, import.clone()));
+    Ok(import)
+}
+
 /// One loaded, instantiated FMU.
 pub struct Fmu {
     pub name: String,
     pub path: PathBuf,
-    _import: Box<Fmi2Import>,
+    _import: std::sync::Arc<Fmi2Import>,
     inst: InstanceCS,
     vars: HashMap<String, VarInfo>,
 }
@@ -66,7 +101,11 @@ pub struct Fmu {
 /// An error of an FMI call, with what the FMU logged about it.
 fn fmi_err(fmu: &str, what: &str, t: Option<f64>, e: impl std::fmt::Display) -> String {
     let said = crate::fmulog::take(fmu);
-    let said = if said.is_empty() { String::new() } else { format!("; the FMU said: {}", said.join(" | ")) };
+    let said = if said.is_empty() {
+        String::new()
+    } else {
+        format!("; the FMU said: {}", said.join(" | "))
+    };
     match t {
         Some(t) => format!("{fmu}: {what} failed at t = {t}: {e}{said}"),
         None => format!("{fmu}: {what} failed: {e}{said}"),
@@ -77,9 +116,12 @@ impl Fmu {
     pub fn load(name: &str, path: &Path) -> Result<Fmu, String> {
         crate::fmulog::init();
         if !path.exists() {
-            return Err(format!("{name}: FMU file {} does not exist", path.display()));
+            return Err(format!(
+                "{name}: FMU file {} does not exist",
+                path.display()
+            ));
         }
-        let import: Box<Fmi2Import> = Box::new(fmi::import::from_path(path).map_err(|e| format!("{name}: cannot load {}: {e}", path.display()))?);
+        let import = shared_import(name, path)?;
         let md = import.model_description();
         let vars = md
             .model_variables
@@ -88,19 +130,41 @@ impl Fmu {
             .map(|v| {
                 let kind = match v.elem {
                     ScalarVariableElement::Real { .. } => VarKind::Real,
-                    ScalarVariableElement::Integer { .. } | ScalarVariableElement::Enumeration { .. } => VarKind::Integer,
+                    ScalarVariableElement::Integer { .. }
+                    | ScalarVariableElement::Enumeration { .. } => VarKind::Integer,
                     ScalarVariableElement::Boolean { .. } => VarKind::Boolean,
                     _ => VarKind::Other,
                 };
-                (v.name.clone(), VarInfo { vr: v.value_reference, causality: v.causality.clone(), kind })
+                (
+                    v.name.clone(),
+                    VarInfo {
+                        vr: v.value_reference,
+                        causality: v.causality.clone(),
+                        kind,
+                    },
+                )
             })
             .collect();
-        let inst = import.instantiate_cs(name, false, false).map_err(|e| fmi_err(name, "fmi2Instantiate", None, e))?;
-        Ok(Fmu { name: name.to_string(), path: path.to_path_buf(), _import: import, inst, vars })
+        let inst = import
+            .instantiate_cs(name, false, false)
+            .map_err(|e| fmi_err(name, "fmi2Instantiate", None, e))?;
+        Ok(Fmu {
+            name: name.to_string(),
+            path: path.to_path_buf(),
+            _import: import,
+            inst,
+            vars,
+        })
     }
 
     fn var(&self, name: &str) -> Result<&VarInfo, String> {
-        self.vars.get(name).ok_or_else(|| format!("{}: no variable named \"{name}\" in {}", self.name, self.path.display()))
+        self.vars.get(name).ok_or_else(|| {
+            format!(
+                "{}: no variable named \"{name}\" in {}",
+                self.name,
+                self.path.display()
+            )
+        })
     }
 
     /// The value reference of a Real variable with one of `causalities`.
@@ -110,7 +174,10 @@ impl Fmu {
             return Err(format!("{}: \"{name}\" is not a Real variable", self.name));
         }
         if !causalities.contains(&v.causality) {
-            return Err(format!("{}: \"{name}\" has causality {:?}, expected one of {causalities:?}", self.name, v.causality));
+            return Err(format!(
+                "{}: \"{name}\" has causality {:?}, expected one of {causalities:?}",
+                self.name, v.causality
+            ));
         }
         Ok(v.vr)
     }
@@ -123,36 +190,63 @@ impl Fmu {
     pub fn set_parameter(&mut self, name: &str, value: Value) -> Result<(), String> {
         let v = self.var(name)?.clone();
         if !matches!(v.causality, Causality::Parameter | Causality::Input) {
-            return Err(format!("{}: \"{name}\" is a {:?} variable, not a parameter or input", self.name, v.causality));
+            return Err(format!(
+                "{}: \"{name}\" is a {:?} variable, not a parameter or input",
+                self.name, v.causality
+            ));
         }
         let r = match (v.kind, value) {
             (VarKind::Real, Value::Real(x)) => self.inst.set_real(&[v.vr], &[x]).map(|_| ()),
-            (VarKind::Real, Value::Integer(x)) => self.inst.set_real(&[v.vr], &[x as f64]).map(|_| ()),
-            (VarKind::Integer, Value::Integer(x)) => self.inst.set_integer(&[v.vr], &[x]).map(|_| ()),
-            (VarKind::Boolean, Value::Boolean(x)) => self.inst.set_boolean(&[v.vr], &[x as i32]).map(|_| ()),
-            (k, val) => return Err(format!("{}: \"{name}\" is of type {k:?}, cannot take {val:?}", self.name)),
+            (VarKind::Real, Value::Integer(x)) => {
+                self.inst.set_real(&[v.vr], &[x as f64]).map(|_| ())
+            }
+            (VarKind::Integer, Value::Integer(x)) => {
+                self.inst.set_integer(&[v.vr], &[x]).map(|_| ())
+            }
+            (VarKind::Boolean, Value::Boolean(x)) => {
+                self.inst.set_boolean(&[v.vr], &[x as i32]).map(|_| ())
+            }
+            (k, val) => {
+                return Err(format!(
+                    "{}: \"{name}\" is of type {k:?}, cannot take {val:?}",
+                    self.name
+                ))
+            }
         };
         r.map_err(|e| fmi_err(&self.name, &format!("setting {name} = {value:?}"), None, e))
     }
 
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), String> {
-        self.inst.get_real(vrs, out).map(|_| ()).map_err(|e| fmi_err(&self.name, "fmi2GetReal", Some(t), e))
+        self.inst
+            .get_real(vrs, out)
+            .map(|_| ())
+            .map_err(|e| fmi_err(&self.name, "fmi2GetReal", Some(t), e))
     }
 
     pub fn set_reals(&mut self, vrs: &[u32], values: &[f64], t: f64) -> Result<(), String> {
-        self.inst.set_real(vrs, values).map(|_| ()).map_err(|e| fmi_err(&self.name, "fmi2SetReal", Some(t), e))
+        self.inst
+            .set_real(vrs, values)
+            .map(|_| ())
+            .map_err(|e| fmi_err(&self.name, "fmi2SetReal", Some(t), e))
     }
 
     pub fn initialize(&mut self, start: f64) -> Result<(), String> {
         let n = self.name.clone();
-        self.inst.setup_experiment(None, start, None).map_err(|e| fmi_err(&n, "fmi2SetupExperiment", None, e))?;
-        Common::enter_initialization_mode(&mut self.inst).map_err(|e| fmi_err(&n, "fmi2EnterInitializationMode", None, e))?;
-        Common::exit_initialization_mode(&mut self.inst).map_err(|e| fmi_err(&n, "fmi2ExitInitializationMode", None, e))?;
+        self.inst
+            .setup_experiment(None, start, None)
+            .map_err(|e| fmi_err(&n, "fmi2SetupExperiment", None, e))?;
+        Common::enter_initialization_mode(&mut self.inst)
+            .map_err(|e| fmi_err(&n, "fmi2EnterInitializationMode", None, e))?;
+        Common::exit_initialization_mode(&mut self.inst)
+            .map_err(|e| fmi_err(&n, "fmi2ExitInitializationMode", None, e))?;
         Ok(())
     }
 
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
-        self.inst.do_step(t, h, true).map(|_| ()).map_err(|e| fmi_err(&self.name, "fmi2DoStep", Some(t), e))
+        self.inst
+            .do_step(t, h, true)
+            .map(|_| ())
+            .map_err(|e| fmi_err(&self.name, "fmi2DoStep", Some(t), e))
     }
 
     pub fn terminate(&mut self) {
@@ -169,21 +263,28 @@ pub struct Connection {
 
 impl Connection {
     pub fn new(from: &str, to: &str) -> Self {
-        Connection { from: from.into(), to: to.into() }
+        Connection {
+            from: from.into(),
+            to: to.into(),
+        }
     }
 }
 
 /// Parse `plant.NAME=ctrl.NAME` or `ctrl.NAME=plant.NAME` into a connection of the right
 /// direction: `Ok((true, c))` for plant -> controller, `Ok((false, c))` for controller -> plant.
 pub fn parse_connection(s: &str) -> Result<(bool, Connection), String> {
-    let (from, to) = s.split_once('=').ok_or_else(|| format!("connection \"{s}\" is not FROM=TO (e.g. plant.f=ctrl.f_meas)"))?;
+    let (from, to) = s
+        .split_once('=')
+        .ok_or_else(|| format!("connection \"{s}\" is not FROM=TO (e.g. plant.f=ctrl.f_meas)"))?;
     let side = |x: &str| -> Result<(bool, String), String> {
         if let Some(n) = x.strip_prefix("plant.") {
             Ok((true, n.to_string()))
         } else if let Some(n) = x.strip_prefix("ctrl.") {
             Ok((false, n.to_string()))
         } else {
-            Err(format!("connection \"{s}\": \"{x}\" must start with plant. or ctrl."))
+            Err(format!(
+                "connection \"{s}\": \"{x}\" must start with plant. or ctrl."
+            ))
         }
     };
     let (fp, f) = side(from.trim())?;
@@ -198,7 +299,12 @@ pub fn parse_connection(s: &str) -> Result<(bool, Connection), String> {
 /// controller's output `to_plant` ("v", or "f_d" / "f_sa" into `f_act` for the ideal cases).
 pub fn standard_connections(n: usize, ideal: Option<&str>) -> (Vec<Connection>, Vec<Connection>) {
     let mut to_ctrl: Vec<Connection> = (1..=n)
-        .flat_map(|i| [Connection::new(&format!("x[{i}]"), &format!("x[{i}]")), Connection::new(&format!("xd[{i}]"), &format!("xd[{i}]"))])
+        .flat_map(|i| {
+            [
+                Connection::new(&format!("x[{i}]"), &format!("x[{i}]")),
+                Connection::new(&format!("xd[{i}]"), &format!("xd[{i}]")),
+            ]
+        })
         .collect();
     to_ctrl.push(Connection::new("f", "f_meas"));
     let to_plant = match ideal {
@@ -237,7 +343,12 @@ impl Record {
 impl ClosedLoop {
     /// Check every connection (names, causalities, types) and build the loop. Parameters are
     /// set on the FMUs before [`ClosedLoop::run`] initializes them.
-    pub fn new(plant: Fmu, controller: Fmu, to_ctrl: &[Connection], to_plant: &[Connection]) -> Result<Self, String> {
+    pub fn new(
+        plant: Fmu,
+        controller: Fmu,
+        to_ctrl: &[Connection],
+        to_plant: &[Connection],
+    ) -> Result<Self, String> {
         let out = [Causality::Output];
         let inp = [Causality::Input];
         let mut a = (vec![], vec![]);
@@ -252,13 +363,28 @@ impl ClosedLoop {
         }
         let ag_vr = plant.real_vr("ag", &inp)?;
         let n = a.0.len().max(b.0.len());
-        Ok(ClosedLoop { plant, controller, to_ctrl: a, to_plant: b, ag_vr, buf: vec![0.0; n], progress: None })
+        Ok(ClosedLoop {
+            plant,
+            controller,
+            to_ctrl: a,
+            to_plant: b,
+            ag_vr,
+            buf: vec![0.0; n],
+            progress: None,
+        })
     }
 
     /// Run from t = 0 over the samples of `ag` (step h), recording `plant_rec` and `ctrl_rec`
     /// (output names) at every `decimation`-th communication point. The FMUs are terminated and
     /// freed however the run ends.
-    pub fn run(&mut self, ag: &[f64], h: f64, plant_rec: &[&str], ctrl_rec: &[&str], decimation: usize) -> Result<Record, String> {
+    pub fn run(
+        &mut self,
+        ag: &[f64],
+        h: f64,
+        plant_rec: &[&str],
+        ctrl_rec: &[&str],
+        decimation: usize,
+    ) -> Result<Record, String> {
         let (rec, err) = self.run_keeping_partial(ag, h, plant_rec, ctrl_rec, decimation)?;
         match err {
             None => Ok(rec),
@@ -277,11 +403,33 @@ impl ClosedLoop {
         ctrl_rec: &[&str],
         decimation: usize,
     ) -> Result<(Record, Option<String>), String> {
-        let any = [Causality::Output, Causality::Input, Causality::Parameter, Causality::CalculatedParameter];
-        let p_vrs: Vec<u32> = plant_rec.iter().map(|n| self.plant.real_vr(n, &any)).collect::<Result<_, _>>()?;
-        let c_vrs: Vec<u32> = ctrl_rec.iter().map(|n| self.controller.real_vr(n, &any)).collect::<Result<_, _>>()?;
-        let mut rec = Record { columns: std::iter::once("time".to_string()).chain(std::iter::once("ag".into())).chain(plant_rec.iter().map(|s| format!("plant.{s}"))).chain(ctrl_rec.iter().map(|s| format!("ctrl.{s}"))).collect(), rows: vec![] };
-        if let Err(e) = self.plant.initialize(0.0).and_then(|_| self.controller.initialize(0.0)) {
+        let any = [
+            Causality::Output,
+            Causality::Input,
+            Causality::Parameter,
+            Causality::CalculatedParameter,
+        ];
+        let p_vrs: Vec<u32> = plant_rec
+            .iter()
+            .map(|n| self.plant.real_vr(n, &any))
+            .collect::<Result<_, _>>()?;
+        let c_vrs: Vec<u32> = ctrl_rec
+            .iter()
+            .map(|n| self.controller.real_vr(n, &any))
+            .collect::<Result<_, _>>()?;
+        let mut rec = Record {
+            columns: std::iter::once("time".to_string())
+                .chain(std::iter::once("ag".into()))
+                .chain(plant_rec.iter().map(|s| format!("plant.{s}")))
+                .chain(ctrl_rec.iter().map(|s| format!("ctrl.{s}")))
+                .collect(),
+            rows: vec![],
+        };
+        if let Err(e) = self
+            .plant
+            .initialize(0.0)
+            .and_then(|_| self.controller.initialize(0.0))
+        {
             self.plant.terminate();
             self.controller.terminate();
             return Err(e);
@@ -295,10 +443,13 @@ impl ClosedLoop {
                 self.plant.set_reals(&[self.ag_vr], &[a], t)?;
                 // SPEC 4: plant outputs -> controller inputs -> controller outputs -> plant inputs.
                 let n = self.to_ctrl.0.len();
-                self.plant.get_reals(&self.to_ctrl.0, &mut self.buf[..n], t)?;
-                self.controller.set_reals(&self.to_ctrl.1, &self.buf[..n], t)?;
+                self.plant
+                    .get_reals(&self.to_ctrl.0, &mut self.buf[..n], t)?;
+                self.controller
+                    .set_reals(&self.to_ctrl.1, &self.buf[..n], t)?;
                 let m = self.to_plant.0.len();
-                self.controller.get_reals(&self.to_plant.0, &mut self.buf[..m], t)?;
+                self.controller
+                    .get_reals(&self.to_plant.0, &mut self.buf[..m], t)?;
                 self.plant.set_reals(&self.to_plant.1, &self.buf[..m], t)?;
                 if k % decimation == 0 {
                     self.plant.get_reals(&p_vrs, &mut pv, t)?;

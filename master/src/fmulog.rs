@@ -19,7 +19,10 @@ impl log::Log for Collector {
             return;
         }
         let mut g = MESSAGES.lock().unwrap_or_else(|p| p.into_inner());
-        let v = g.get_or_insert_with(HashMap::new).entry(r.target().to_string()).or_default();
+        let v = g
+            .get_or_insert_with(HashMap::new)
+            .entry(r.target().to_string())
+            .or_default();
         v.push(r.args().to_string());
         if v.len() > KEEP {
             v.remove(0);
@@ -41,5 +44,7 @@ pub fn init() {
 /// The latest messages logged by `instance` (errors, warnings, discards), oldest first, and forget them.
 pub fn take(instance: &str) -> Vec<String> {
     let mut g = MESSAGES.lock().unwrap_or_else(|p| p.into_inner());
-    g.as_mut().and_then(|m| m.remove(instance)).unwrap_or_default()
+    g.as_mut()
+        .and_then(|m| m.remove(instance))
+        .unwrap_or_default()
 }

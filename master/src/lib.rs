@@ -1,6 +1,7 @@
 //! The co-simulation master (grows with the study issue): [`cosim`] runs a plant and a controller
 //! FMU in closed loop; [`run_plant`] drives the plant alone and writes every output to CSV.
 
+pub mod archive;
 pub mod cosim;
 pub mod fmulog;
 pub mod motion;

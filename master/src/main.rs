@@ -10,7 +10,10 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(about = "Co-simulation of the base-isolated building and MR damper controller FMUs", version)]
+#[command(
+    about = "Co-simulation of the base-isolated building and MR damper controller FMUs",
+    version
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -163,7 +166,11 @@ enum Command {
         #[command(flatten)]
         fmus: FmuArgs,
         /// rho values to try
-        #[arg(long, value_delimiter = ',', default_value = "1,0.3,0.1,0.05,0.03,0.02")]
+        #[arg(
+            long,
+            value_delimiter = ',',
+            default_value = "1,0.3,0.1,0.05,0.03,0.02"
+        )]
         rho: Vec<f64>,
         /// m0 values to try
         #[arg(long, value_delimiter = ',', default_value = "0,1")]
@@ -187,33 +194,77 @@ enum Command {
 }
 
 #[allow(clippy::too_many_arguments)]
-fn sweep_cmd(motion: MotionArgs, fmus: FmuArgs, seeds: Vec<u64>, pgas: Vec<f64>, sweep_param: Vec<String>, sweep_ctrl: Vec<String>, cases: String, threads_n: Option<usize>, out: PathBuf) -> Result<(), String> {
+fn sweep_cmd(
+    motion: MotionArgs,
+    fmus: FmuArgs,
+    seeds: Vec<u64>,
+    pgas: Vec<f64>,
+    sweep_param: Vec<String>,
+    sweep_ctrl: Vec<String>,
+    cases: String,
+    threads_n: Option<usize>,
+    out: PathBuf,
+) -> Result<(), String> {
     use master::sweep::{self, Axis, Target};
     let unit = motion::parse_unit(&motion.unit)?;
     let mut motions = vec![];
     for &seed in &seeds {
-        let req = MotionRequest { motion: &motion.motion, unit, pga: None, duration: motion.duration, seed, rms: motion.rms, h: motion.step };
+        let req = MotionRequest {
+            motion: &motion.motion,
+            unit,
+            pga: None,
+            duration: motion.duration,
+            seed,
+            rms: motion.rms,
+            h: motion.step,
+        };
         let mut m = motion::load(&req, &repo())?;
         if seeds.len() > 1 {
             m.name = format!("{} seed {seed}", motion.motion);
         }
-        motions.extend(if pgas.is_empty() { vec![m] } else { sweep::pga_scaled(&m, &pgas) });
+        motions.extend(if pgas.is_empty() {
+            vec![m]
+        } else {
+            sweep::pga_scaled(&m, &pgas)
+        });
     }
     let axes = sweep_param
         .iter()
         .map(|s| Axis::parse(Target::Plant, s))
-        .chain(sweep_ctrl.iter().map(|s| Axis::parse(Target::Controller, s)))
+        .chain(
+            sweep_ctrl
+                .iter()
+                .map(|s| Axis::parse(Target::Controller, s)),
+        )
         .collect::<Result<Vec<_>, _>>()?;
-    let cases: Vec<Case> = cases.chars().map(|c| Case::from_letter(c).ok_or(format!("unknown case \"{c}\" (use a-j)"))).collect::<Result<_, _>>()?;
+    let cases: Vec<Case> = cases
+        .chars()
+        .map(|c| Case::from_letter(c).ok_or(format!("unknown case \"{c}\" (use a-j)")))
+        .collect::<Result<_, _>>()?;
     let cfg = study_config(&fmus, vec![], motion.step)?;
     let sets = sweep::parameter_grid(&axes);
     let t0 = std::time::Instant::now();
-    let rows = sweep::sweep(&cfg, &motions, &sets, &cases, threads_n.unwrap_or_else(threads));
+    let rows = sweep::sweep(
+        &cfg,
+        &motions,
+        &sets,
+        &cases,
+        threads_n.unwrap_or_else(threads),
+    );
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
     sweep::write_csv(&rows, cfg.stories, &out)?;
-    println!("{} runs ({} motions x {} parameter sets x {} cases) in {:.2} s; results in {}", rows.len(), motions.len(), sets.len(), cases.len(), t0.elapsed().as_secs_f64(), out.display());
+    println!(
+        "{} runs ({} motions x {} parameter sets x {} cases) in {:.2} s; results in {}",
+        rows.len(),
+        motions.len(),
+        sets.len(),
+        cases.len(),
+        t0.elapsed().as_secs_f64(),
+        out.display()
+    );
     Ok(())
 }
 
@@ -254,12 +305,19 @@ enum SspCmd {
 fn parse_assignments(list: &[String]) -> Result<Vec<(String, Value)>, String> {
     list.iter()
         .map(|s| {
-            let (k, v) = s.split_once('=').ok_or_else(|| format!("\"{s}\" is not NAME=VALUE"))?;
+            let (k, v) = s
+                .split_once('=')
+                .ok_or_else(|| format!("\"{s}\" is not NAME=VALUE"))?;
             let value = match v {
                 "true" => Value::Boolean(true),
                 "false" => Value::Boolean(false),
-                v if !v.contains(['.', 'e', 'E']) && v.parse::<i32>().is_ok() => Value::Integer(v.parse().unwrap()),
-                v => Value::Real(v.parse().map_err(|_| format!("\"{v}\" (for {k}) is not a number"))?),
+                v if !v.contains(['.', 'e', 'E']) && v.parse::<i32>().is_ok() => {
+                    Value::Integer(v.parse().unwrap())
+                }
+                v => Value::Real(
+                    v.parse()
+                        .map_err(|_| format!("\"{v}\" (for {k}) is not a number"))?,
+                ),
             };
             Ok((k.to_string(), value))
         })
@@ -276,11 +334,14 @@ fn threads() -> usize {
 
 fn study_config(fmus: &FmuArgs, ag: Vec<f64>, h: f64) -> Result<StudyConfig, String> {
     let ctrl = parse_assignments(&fmus.ctrl)?;
-    let v_max = ctrl.iter().find(|(k, _)| k == "vMax").map_or(1.25, |(_, v)| match v {
-        Value::Real(x) => *x,
-        Value::Integer(i) => *i as f64,
-        Value::Boolean(_) => 1.25,
-    });
+    let v_max = ctrl
+        .iter()
+        .find(|(k, _)| k == "vMax")
+        .map_or(1.25, |(_, v)| match v {
+            Value::Real(x) => *x,
+            Value::Integer(i) => *i as f64,
+            Value::Boolean(_) => 1.25,
+        });
     Ok(StudyConfig {
         plant_fmu: fmus.plant.clone(),
         controller_fmu: fmus.controller.clone(),
@@ -293,11 +354,28 @@ fn study_config(fmus: &FmuArgs, ag: Vec<f64>, h: f64) -> Result<StudyConfig, Str
     })
 }
 
-fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimation: usize) -> Result<(), String> {
+fn study(
+    motion: MotionArgs,
+    fmus: FmuArgs,
+    cases: String,
+    out: PathBuf,
+    decimation: usize,
+) -> Result<(), String> {
     let unit = motion::parse_unit(&motion.unit)?;
-    let req = MotionRequest { motion: &motion.motion, unit, pga: motion.pga, duration: motion.duration, seed: motion.seed, rms: motion.rms, h: motion.step };
+    let req = MotionRequest {
+        motion: &motion.motion,
+        unit,
+        pga: motion.pga,
+        duration: motion.duration,
+        seed: motion.seed,
+        rms: motion.rms,
+        h: motion.step,
+    };
     let m = motion::load(&req, &repo())?;
-    let cases: Vec<Case> = cases.chars().map(|c| Case::from_letter(c).ok_or(format!("unknown case \"{c}\" (use a-j)"))).collect::<Result<_, _>>()?;
+    let cases: Vec<Case> = cases
+        .chars()
+        .map(|c| Case::from_letter(c).ok_or(format!("unknown case \"{c}\" (use a-j)")))
+        .collect::<Result<_, _>>()?;
     let cfg = study_config(&fmus, m.ag, motion.step)?;
     std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let t0 = std::time::Instant::now();
@@ -316,7 +394,11 @@ fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimat
                         ok.push((case, o.metrics));
                         records.push(o.record);
                     }
-                    Some(e) => failed.push(format!("{e}\n  (the {} rows recorded before the failure are in {})", o.record.rows.len(), path.display())),
+                    Some(e) => failed.push(format!(
+                        "{e}\n  (the {} rows recorded before the failure are in {})",
+                        o.record.rows.len(),
+                        path.display()
+                    )),
                 }
             }
             Err(e) => failed.push(e),
@@ -327,10 +409,26 @@ fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimat
     println!("Ratio to case (b):");
     println!("{}", report::table(&ok, true));
     report::write_metrics_csv(&out.join("metrics.csv"), &ok)?;
-    report::write_summary_json(&out.join("summary.json"), &m.name, &[("elapsed_s".into(), format!("{elapsed}"))], &ok)?;
-    let for_plots: Vec<_> = ok.iter().zip(&records).map(|((c, m), r)| (*c, r, m)).collect();
+    report::write_summary_json(
+        &out.join("summary.json"),
+        &m.name,
+        &[("elapsed_s".into(), format!("{elapsed}"))],
+        &ok,
+    )?;
+    let for_plots: Vec<_> = ok
+        .iter()
+        .zip(&records)
+        .map(|((c, m), r)| (*c, r, m))
+        .collect();
     let plots = master::plots::write_study_plots(&out, &m.name, cfg.stories, &for_plots)?;
-    println!("plots: {}", plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>().join(", "));
+    println!(
+        "plots: {}",
+        plots
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
     println!("{} cases in {elapsed:.2} s; metrics in {1}/metrics.csv and {1}/summary.json, trajectories in {1}/case_*.csv", ok.len(), out.display());
     if failed.is_empty() {
         Ok(())
@@ -340,18 +438,47 @@ fn study(motion: MotionArgs, fmus: FmuArgs, cases: String, out: PathBuf, decimat
 }
 
 #[allow(clippy::too_many_arguments)]
-fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_force: Vec<f64>, rms: Vec<f64>, duration: f64, out: PathBuf) -> Result<(), String> {
+fn tune(
+    fmus: FmuArgs,
+    rho: Vec<f64>,
+    m0: Vec<f64>,
+    gamma_factor: Vec<f64>,
+    r_force: Vec<f64>,
+    rms: Vec<f64>,
+    duration: f64,
+    out: PathBuf,
+) -> Result<(), String> {
     std::fs::create_dir_all(&out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
-    let mut motions: Vec<(String, Vec<f64>)> =
-        rms.iter().map(|&r| (format!("random {r} m/s2 RMS"), BandLimitedRandom { duration, rms: r, ..Default::default() }.samples())).collect();
+    let mut motions: Vec<(String, Vec<f64>)> = rms
+        .iter()
+        .map(|&r| {
+            (
+                format!("random {r} m/s2 RMS"),
+                BandLimitedRandom {
+                    duration,
+                    rms: r,
+                    ..Default::default()
+                }
+                .samples(),
+            )
+        })
+        .collect();
     if let Some(p) = motion::el_centro_path(&repo()) {
-        let g = semiactive::excitation::GroundMotion::from_at2("El Centro", &std::fs::read_to_string(p).map_err(|e| e.to_string())?)?;
+        let g = semiactive::excitation::GroundMotion::from_at2(
+            "El Centro",
+            &std::fs::read_to_string(p).map_err(|e| e.to_string())?,
+        )?;
         motions.push(("el-centro".into(), g.resampled(1e-3)));
     } else {
         eprintln!("cosim tune: El Centro not found (run scripts/python-env.sh); tuning on the random excitation only");
     }
     let total = motions.len() * (3 + rho.len() * m0.len() * gamma_factor.len() + 2 * r_force.len());
-    let pb = indicatif::ProgressBar::new(total as u64).with_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} closed-loop runs ({eta} left)").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+    let pb = indicatif::ProgressBar::new(total as u64).with_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} closed-loop runs ({eta} left)",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
     let mut csv = String::from("motion,rho,m0,gammaFactor,case,mean_rms_a_ratio_to_b,rms_a_top_ratio_to_b,peak_x1_ratio_to_b,tracking_error,dissipative_share,rms_force\n");
     for (name, ag) in &motions {
         let base = study_config(&fmus, ag.clone(), 1e-3)?;
@@ -363,16 +490,41 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
         let b = rows[0].1.clone();
         let score = |m: &master::study::Metrics| {
             let n = m.rms_accel.len();
-            (m.rms_accel.iter().zip(&b.rms_accel).map(|(a, b)| a / b).sum::<f64>() / n as f64, m.rms_accel[n - 1] / b.rms_accel[n - 1], m.peak_x1 / b.peak_x1)
+            (
+                m.rms_accel
+                    .iter()
+                    .zip(&b.rms_accel)
+                    .map(|(a, b)| a / b)
+                    .sum::<f64>()
+                    / n as f64,
+                m.rms_accel[n - 1] / b.rms_accel[n - 1],
+                m.peak_x1 / b.peak_x1,
+            )
         };
         println!("Ground motion: {name}");
-        println!("{:<32}{:>14}{:>14}{:>14}{:>12}{:>12}{:>12}", "configuration", "mean rms a/b", "rms a_top/b", "peak x1/b", "track err", "dissip.", "rms f [N]");
-        let mut line = |label: &str, rho: f64, m0: f64, gf: f64, case: &str, m: &master::study::Metrics| {
-            let (s, top, x1) = score(m);
-            pb.inc(1);
-            pb.println(format!("{label:<32}{s:>14.4}{top:>14.4}{x1:>14.4}{:>12.4}{:>12.4}{:>12.4}", m.tracking_error, m.dissipative_share, m.rms_force));
-            csv.push_str(&format!("{name},{rho},{m0},{gf},{case},{s},{top},{x1},{},{},{}\n", m.tracking_error, m.dissipative_share, m.rms_force));
-        };
+        println!(
+            "{:<32}{:>14}{:>14}{:>14}{:>12}{:>12}{:>12}",
+            "configuration",
+            "mean rms a/b",
+            "rms a_top/b",
+            "peak x1/b",
+            "track err",
+            "dissip.",
+            "rms f [N]"
+        );
+        let mut line =
+            |label: &str, rho: f64, m0: f64, gf: f64, case: &str, m: &master::study::Metrics| {
+                let (s, top, x1) = score(m);
+                pb.inc(1);
+                pb.println(format!(
+                    "{label:<32}{s:>14.4}{top:>14.4}{x1:>14.4}{:>12.4}{:>12.4}{:>12.4}",
+                    m.tracking_error, m.dissipative_share, m.rms_force
+                ));
+                csv.push_str(&format!(
+                    "{name},{rho},{m0},{gf},{case},{s},{top},{x1},{},{},{}\n",
+                    m.tracking_error, m.dissipative_share, m.rms_force
+                ));
+            };
         for (label, m) in &rows {
             line(label, f64::NAN, f64::NAN, f64::NAN, label, m);
         }
@@ -380,17 +532,24 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
             for &m in &m0 {
                 let configs: Vec<f64> = gamma_factor.clone();
                 // Run the gammaFactor variants of one (rho, m0) in parallel.
-                let results: Vec<Result<master::study::Metrics, String>> = std::thread::scope(|s| {
-                    let hs: Vec<_> = configs
-                        .iter()
-                        .map(|&gf| {
-                            let mut cfg = base.clone();
-                            cfg.controller_parameters.extend([("rho".to_string(), Value::Real(r)), ("m0".into(), Value::Real(m)), ("gammaFactor".into(), Value::Real(gf))]);
-                            s.spawn(move || master::study::run_case(&cfg, Case::D).map(|x| x.1))
-                        })
-                        .collect();
-                    hs.into_iter().map(|h| h.join().unwrap_or(Err("panicked".into()))).collect()
-                });
+                let results: Vec<Result<master::study::Metrics, String>> =
+                    std::thread::scope(|s| {
+                        let hs: Vec<_> = configs
+                            .iter()
+                            .map(|&gf| {
+                                let mut cfg = base.clone();
+                                cfg.controller_parameters.extend([
+                                    ("rho".to_string(), Value::Real(r)),
+                                    ("m0".into(), Value::Real(m)),
+                                    ("gammaFactor".into(), Value::Real(gf)),
+                                ]);
+                                s.spawn(move || master::study::run_case(&cfg, Case::D).map(|x| x.1))
+                            })
+                            .collect();
+                        hs.into_iter()
+                            .map(|h| h.join().unwrap_or(Err("panicked".into())))
+                            .collect()
+                    });
                 for (gf, res) in configs.iter().zip(results) {
                     let met = res?;
                     line(&format!("(d) rho {r} m0 {m} gF {gf}"), r, m, *gf, "d", &met);
@@ -399,10 +558,18 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
         }
         for &rf in &r_force {
             let mut cfg = base.clone();
-            cfg.controller_parameters.push(("rForce".to_string(), Value::Real(rf)));
+            cfg.controller_parameters
+                .push(("rForce".to_string(), Value::Real(rf)));
             for (c, res) in run_cases(&cfg, &[Case::F, Case::G], threads()) {
                 let met = res?.1;
-                line(&format!("({}) rForce {rf}", c.letter()), f64::NAN, f64::NAN, f64::NAN, &c.letter().to_string(), &met);
+                line(
+                    &format!("({}) rForce {rf}", c.letter()),
+                    f64::NAN,
+                    f64::NAN,
+                    f64::NAN,
+                    &c.letter().to_string(),
+                    &met,
+                );
             }
         }
         println!();
@@ -415,10 +582,25 @@ fn tune(fmus: FmuArgs, rho: Vec<f64>, m0: Vec<f64>, gamma_factor: Vec<f64>, r_fo
 }
 
 #[allow(clippy::too_many_arguments)]
-fn run(motion: MotionArgs, fmus: FmuArgs, connect: Vec<String>, record: Vec<String>, decimation: usize, out: PathBuf) -> Result<(), String> {
+fn run(
+    motion: MotionArgs,
+    fmus: FmuArgs,
+    connect: Vec<String>,
+    record: Vec<String>,
+    decimation: usize,
+    out: PathBuf,
+) -> Result<(), String> {
     use master::cosim::{parse_connection, standard_connections, ClosedLoop, Fmu};
     let unit = motion::parse_unit(&motion.unit)?;
-    let req = MotionRequest { motion: &motion.motion, unit, pga: motion.pga, duration: motion.duration, seed: motion.seed, rms: motion.rms, h: motion.step };
+    let req = MotionRequest {
+        motion: &motion.motion,
+        unit,
+        pga: motion.pga,
+        duration: motion.duration,
+        seed: motion.seed,
+        rms: motion.rms,
+        h: motion.step,
+    };
     let m = motion::load(&req, &repo())?;
     let (to_ctrl, to_plant) = if connect.is_empty() {
         standard_connections(fmus.stories, None)
@@ -427,7 +609,11 @@ fn run(motion: MotionArgs, fmus: FmuArgs, connect: Vec<String>, record: Vec<Stri
         let mut b = vec![];
         for c in &connect {
             let (p2c, conn) = parse_connection(c)?;
-            if p2c { a.push(conn) } else { b.push(conn) }
+            if p2c {
+                a.push(conn)
+            } else {
+                b.push(conn)
+            }
         }
         (a, b)
     };
@@ -441,7 +627,11 @@ fn run(motion: MotionArgs, fmus: FmuArgs, connect: Vec<String>, record: Vec<Stri
     }
     let record = if record.is_empty() {
         let n = fmus.stories;
-        (1..=n).map(|i| format!("plant.x[{i}]")).chain((1..=n).map(|i| format!("plant.a[{i}]"))).chain(["plant.f", "ctrl.v", "ctrl.f_d"].map(String::from)).collect()
+        (1..=n)
+            .map(|i| format!("plant.x[{i}]"))
+            .chain((1..=n).map(|i| format!("plant.a[{i}]")))
+            .chain(["plant.f", "ctrl.v", "ctrl.f_d"].map(String::from))
+            .collect()
     } else {
         record
     };
@@ -453,12 +643,19 @@ fn run(motion: MotionArgs, fmus: FmuArgs, connect: Vec<String>, record: Vec<Stri
         } else if let Some(n) = r.strip_prefix("ctrl.") {
             cr.push(n.to_string());
         } else {
-            return Err(format!("recorded variable \"{r}\" must start with plant. or ctrl."));
+            return Err(format!(
+                "recorded variable \"{r}\" must start with plant. or ctrl."
+            ));
         }
     }
     let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)?;
     let steps = m.ag.len() as u64 / 1000;
-    let pb = indicatif::ProgressBar::new(steps).with_style(indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} s of simulated time ({eta} left)").unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()));
+    let pb = indicatif::ProgressBar::new(steps).with_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} s of simulated time ({eta} left)",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
     lp.progress = Some(pb.clone());
     let t0 = std::time::Instant::now();
     let prs: Vec<&str> = pr.iter().map(String::as_str).collect();
@@ -467,7 +664,8 @@ fn run(motion: MotionArgs, fmus: FmuArgs, connect: Vec<String>, record: Vec<Stri
     pb.finish_and_clear();
     let elapsed = t0.elapsed().as_secs_f64();
     if let Some(dir) = out.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
     report::write_record_csv(&out, &rec, 1)?;
     let json = out.with_extension("json");
@@ -490,30 +688,100 @@ fn run(motion: MotionArgs, fmus: FmuArgs, connect: Vec<String>, record: Vec<Stri
     s.push_str(&cols.join(",\n"));
     s.push_str("\n  }\n}\n");
     std::fs::write(&json, s).map_err(|e| format!("cannot write {}: {e}", json.display()))?;
-    println!("{} rows in {elapsed:.2} s ({}) written to {} and {}", rec.rows.len(), m.name, out.display(), json.display());
+    println!(
+        "{} rows in {elapsed:.2} s ({}) written to {} and {}",
+        rec.rows.len(),
+        m.name,
+        out.display(),
+        json.display()
+    );
     match err {
         None => Ok(()),
-        Some(e) => Err(format!("{e}\n  (the rows recorded before the failure are in {})", out.display())),
+        Some(e) => Err(format!(
+            "{e}\n  (the rows recorded before the failure are in {})",
+            out.display()
+        )),
     }
 }
 
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
-        Command::Plant { fmu, duration, step, rms, seed, voltage, out } => {
+        Command::Plant {
+            fmu,
+            duration,
+            step,
+            rms,
+            seed,
+            voltage,
+            out,
+        } => {
             if !(duration > 0.0 && step > 0.0 && step <= duration) {
                 eprintln!("cosim: error: need 0 < --step <= --duration (got step {step}, duration {duration})");
                 return ExitCode::from(2);
             }
-            let ag = BandLimitedRandom { seed, rms, duration, dt: step, ..Default::default() }.samples();
-            let run = master::PlantRun { fmu: &fmu, ag: &ag, step, voltage, parameters: vec![] };
+            let ag = BandLimitedRandom {
+                seed,
+                rms,
+                duration,
+                dt: step,
+                ..Default::default()
+            }
+            .samples();
+            let run = master::PlantRun {
+                fmu: &fmu,
+                ag: &ag,
+                step,
+                voltage,
+                parameters: vec![],
+            };
             master::run_plant(&run, &out).map(|rows| {
                 println!("plant: {rows} rows ({duration} s at {step} s, random 0-20 Hz, {rms} m/s2 RMS, seed {seed}) written to {}", out.display());
             })
         }
-        Command::Study { motion, fmus, cases, out, decimation } => study(motion, fmus, cases, out, decimation),
-        Command::Run { motion, fmus, connect, record, decimation, out } => run(motion, fmus, connect, record, decimation, out),
-        Command::Sweep { motion, fmus, seeds, pgas, sweep_param, sweep_ctrl, cases, threads, out } => sweep_cmd(motion, fmus, seeds, pgas, sweep_param, sweep_ctrl, cases, threads, out),
-        Command::Ssp { cmd: SspCmd::Write { fmus, stop_time, out } } => parse_assignments(&fmus.param).and_then(|p| {
+        Command::Study {
+            motion,
+            fmus,
+            cases,
+            out,
+            decimation,
+        } => study(motion, fmus, cases, out, decimation),
+        Command::Run {
+            motion,
+            fmus,
+            connect,
+            record,
+            decimation,
+            out,
+        } => run(motion, fmus, connect, record, decimation, out),
+        Command::Sweep {
+            motion,
+            fmus,
+            seeds,
+            pgas,
+            sweep_param,
+            sweep_ctrl,
+            cases,
+            threads,
+            out,
+        } => sweep_cmd(
+            motion,
+            fmus,
+            seeds,
+            pgas,
+            sweep_param,
+            sweep_ctrl,
+            cases,
+            threads,
+            out,
+        ),
+        Command::Ssp {
+            cmd:
+                SspCmd::Write {
+                    fmus,
+                    stop_time,
+                    out,
+                },
+        } => parse_assignments(&fmus.param).and_then(|p| {
             let opts = master::ssp::WriteOptions {
                 plant_fmu: fmus.plant.clone(),
                 controller_fmu: fmus.controller.clone(),
@@ -523,20 +791,53 @@ fn main() -> ExitCode {
             };
             master::ssp::write_ssp(&out, &opts).map(|_| println!("wrote {}", out.display()))
         }),
-        Command::Ssp { cmd: SspCmd::Run { ssp, case, set, ssd, motion, out } } => (|| {
+        Command::Ssp {
+            cmd:
+                SspCmd::Run {
+                    ssp,
+                    case,
+                    set,
+                    ssd,
+                    motion,
+                    out,
+                },
+        } => (|| {
             let unit = motion::parse_unit(&motion.unit)?;
-            let req = MotionRequest { motion: &motion.motion, unit, pga: motion.pga, duration: motion.duration, seed: motion.seed, rms: motion.rms, h: motion.step };
+            let req = MotionRequest {
+                motion: &motion.motion,
+                unit,
+                pga: motion.pga,
+                duration: motion.duration,
+                seed: motion.seed,
+                rms: motion.rms,
+                h: motion.step,
+            };
             let m = motion::load(&req, &repo())?;
             let sel = case.map(String::from).or(set).or(ssd).unwrap_or_default();
             let rec = master::ssp::run_ssp(&ssp, &sel, &m.ag, motion.step)?;
             if let Some(dir) = out.parent() {
-                std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+                std::fs::create_dir_all(dir)
+                    .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
             }
             report::write_record_csv(&out, &rec, 1)?;
-            println!("{} rows ({}) written to {}", rec.rows.len(), m.name, out.display());
+            println!(
+                "{} rows ({}) written to {}",
+                rec.rows.len(),
+                m.name,
+                out.display()
+            );
             Ok(())
         })(),
-        Command::Tune { fmus, rho, m0, gamma_factor, r_force, rms, duration, out } => tune(fmus, rho, m0, gamma_factor, r_force, rms, duration, out),
+        Command::Tune {
+            fmus,
+            rho,
+            m0,
+            gamma_factor,
+            r_force,
+            rms,
+            duration,
+            out,
+        } => tune(fmus, rho, m0, gamma_factor, r_force, rms, duration, out),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -7,13 +7,13 @@
 
 use crate::cosim::Record;
 use crate::study::{Case, Metrics};
+use ab_glyph::{point, Font, FontRef, PxScale, ScaleFont};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
-use ab_glyph::{point, Font, FontRef, PxScale, ScaleFont};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 use plotters_backend::text_anchor::{HPos as BHPos, VPos as BVPos};
 use plotters_backend::{BackendColor, BackendCoord, BackendTextStyle, DrawingErrorKind};
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::error::Error;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
@@ -60,8 +60,15 @@ pub fn write_study_plots(
     results: &[(Case, &Record, &Metrics)],
 ) -> Result<Vec<PathBuf>, String> {
     fonts()?;
-    std::fs::create_dir_all(out_dir).map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
-    let find = |c: Case| results.iter().find(|r| r.0 == c).map(|r| CaseRef { case: r.0, rec: r.1, metrics: r.2 });
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    let find = |c: Case| {
+        results.iter().find(|r| r.0 == c).map(|r| CaseRef {
+            case: r.0,
+            rec: r.1,
+            metrics: r.2,
+        })
+    };
     let n = stories.max(1);
     let mut written = Vec::new();
     let mut emit = |file: &str, draw: &dyn Fn(&Path) -> DrawResult| -> Result<(), String> {
@@ -73,7 +80,14 @@ pub fn write_study_plots(
     if let (Some(d), Some(b)) = (find(Case::D), find(Case::B)) {
         emit(FIG12, &|p| fig12(p, motion_name, n, &d, &b))?;
     }
-    let present: Vec<CaseRef> = results.iter().map(|r| CaseRef { case: r.0, rec: r.1, metrics: r.2 }).collect();
+    let present: Vec<CaseRef> = results
+        .iter()
+        .map(|r| CaseRef {
+            case: r.0,
+            rec: r.1,
+            metrics: r.2,
+        })
+        .collect();
     if !present.is_empty() {
         emit(FIG13, &|p| fig13(p, motion_name, n, &present))?;
     }
@@ -83,7 +97,10 @@ pub fn write_study_plots(
     }
     if find(Case::D).is_some() {
         // Drawing order: (d) last, on top.
-        let loops: Vec<CaseRef> = [Case::E, Case::C, Case::D].into_iter().filter_map(find).collect();
+        let loops: Vec<CaseRef> = [Case::E, Case::C, Case::D]
+            .into_iter()
+            .filter_map(find)
+            .collect();
         emit(FIG5, &|p| fig5(p, motion_name, &loops))?;
     }
     Ok(written)
@@ -98,9 +115,13 @@ struct CaseRef<'a> {
 
 impl CaseRef<'_> {
     fn col(&self, name: &str) -> DrawResult<Vec<f64>> {
-        self.rec
-            .column(name)
-            .ok_or_else(|| format!("the record of case ({}) has no column \"{name}\"", self.case.letter()).into())
+        self.rec.column(name).ok_or_else(|| {
+            format!(
+                "the record of case ({}) has no column \"{name}\"",
+                self.case.letter()
+            )
+            .into()
+        })
     }
 
     fn title(&self) -> String {
@@ -126,9 +147,13 @@ fn fonts() -> Result<&'static Fonts, String> {
     FONTS
         .get_or_init(|| {
             let parse = |b: &'static [u8]| {
-                FontRef::try_from_slice(b).map_err(|e| format!("the embedded DejaVu Sans font does not parse: {e}"))
+                FontRef::try_from_slice(b)
+                    .map_err(|e| format!("the embedded DejaVu Sans font does not parse: {e}"))
             };
-            Ok(Fonts { regular: parse(dejavu::sans::regular())?, bold: parse(dejavu::sans::bold())? })
+            Ok(Fonts {
+                regular: parse(dejavu::sans::regular())?,
+                bold: parse(dejavu::sans::bold())?,
+            })
         })
         .as_ref()
         .map_err(|e| e.clone())
@@ -144,13 +169,19 @@ pub struct Canvas<'a> {
 
 impl<'a> Canvas<'a> {
     pub fn new(path: &'a Path, size: (u32, u32)) -> Self {
-        Canvas { inner: BitMapBackend::new(path, size) }
+        Canvas {
+            inner: BitMapBackend::new(path, size),
+        }
     }
 }
 
 /// The glyphs of `text` at `px` pixels: (glyph, x of its origin), the width and the height
 /// (ascent - descent) of the line, and its ascent.
-fn layout(font: &FontRef<'static>, px: f64, text: &str) -> (Vec<(ab_glyph::GlyphId, f32)>, f32, f32, f32) {
+fn layout(
+    font: &FontRef<'static>,
+    px: f64,
+    text: &str,
+) -> (Vec<(ab_glyph::GlyphId, f32)>, f32, f32, f32) {
     let f = font.as_scaled(PxScale::from(px as f32));
     let mut x = 0.0f32;
     let mut prev = None;
@@ -187,10 +218,19 @@ impl DrawingBackend for Canvas<'_> {
     fn present(&mut self) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.present()
     }
-    fn draw_pixel(&mut self, point: BackendCoord, color: BackendColor) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+    fn draw_pixel(
+        &mut self,
+        point: BackendCoord,
+        color: BackendColor,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.draw_pixel(point, color)
     }
-    fn draw_line<S: plotters_backend::BackendStyle>(&mut self, from: BackendCoord, to: BackendCoord, style: &S) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+    fn draw_line<S: plotters_backend::BackendStyle>(
+        &mut self,
+        from: BackendCoord,
+        to: BackendCoord,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.draw_line(from, to, style)
     }
     fn draw_rect<S: plotters_backend::BackendStyle>(
@@ -202,7 +242,11 @@ impl DrawingBackend for Canvas<'_> {
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.draw_rect(upper_left, bottom_right, style, fill)
     }
-    fn draw_path<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(&mut self, path: I, style: &S) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+    fn draw_path<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        path: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.draw_path(path, style)
     }
     fn draw_circle<S: plotters_backend::BackendStyle>(
@@ -214,20 +258,38 @@ impl DrawingBackend for Canvas<'_> {
     ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.draw_circle(center, radius, style, fill)
     }
-    fn fill_polygon<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(&mut self, vert: I, style: &S) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+    fn fill_polygon<S: plotters_backend::BackendStyle, I: IntoIterator<Item = BackendCoord>>(
+        &mut self,
+        vert: I,
+        style: &S,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.fill_polygon(vert, style)
     }
-    fn blit_bitmap(&mut self, pos: BackendCoord, (w, h): (u32, u32), src: &[u8]) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+    fn blit_bitmap(
+        &mut self,
+        pos: BackendCoord,
+        (w, h): (u32, u32),
+        src: &[u8],
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         self.inner.blit_bitmap(pos, (w, h), src)
     }
 
-    fn estimate_text_size<S: BackendTextStyle>(&self, text: &str, style: &S) -> Result<(u32, u32), DrawingErrorKind<Self::ErrorType>> {
+    fn estimate_text_size<S: BackendTextStyle>(
+        &self,
+        text: &str,
+        style: &S,
+    ) -> Result<(u32, u32), DrawingErrorKind<Self::ErrorType>> {
         let font = text_font(style).map_err(|e| DrawingErrorKind::FontError(e.into()))?;
         let (_, w, h, _) = layout(font, style.size(), text);
         Ok((w.ceil() as u32, h.ceil() as u32))
     }
 
-    fn draw_text<S: BackendTextStyle>(&mut self, text: &str, style: &S, pos: BackendCoord) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
+    fn draw_text<S: BackendTextStyle>(
+        &mut self,
+        text: &str,
+        style: &S,
+        pos: BackendCoord,
+    ) -> Result<(), DrawingErrorKind<Self::ErrorType>> {
         let color = style.color();
         if color.alpha == 0.0 {
             return Ok(());
@@ -249,7 +311,9 @@ impl DrawingBackend for Canvas<'_> {
         let trans = style.transform();
         let (cw, ch) = self.get_size();
         for (id, x) in glyphs {
-            let Some(outline) = font.outline_glyph(id.with_scale_and_position(scale, point(x, ascent))) else {
+            let Some(outline) =
+                font.outline_glyph(id.with_scale_and_position(scale, point(x, ascent)))
+            else {
                 continue;
             };
             let b = outline.px_bounds();
@@ -265,7 +329,13 @@ impl DrawingBackend for Canvas<'_> {
                 let (tx, ty) = (pos.0 + tx, pos.1 + ty);
                 if tx >= 0 && ty >= 0 && (tx as u32) < cw && (ty as u32) < ch {
                     let alpha = color.alpha * cov.min(1.0) as f64;
-                    self.inner.draw_pixel((tx, ty), BackendColor { alpha, rgb: color.rgb })?;
+                    self.inner.draw_pixel(
+                        (tx, ty),
+                        BackendColor {
+                            alpha,
+                            rgb: color.rgb,
+                        },
+                    )?;
                 }
             }
         }
@@ -313,13 +383,23 @@ fn frame<'a>(root: &Area<'a>, title: &str, motion_name: &str) -> DrawResult<Area
     let (w, _) = root.dim_in_pixel();
     let (head, body) = root.split_vertically(70);
     let center = |px| font(px).pos(Pos::new(HPos::Center, VPos::Top));
-    head.draw(&Text::new(title.to_string(), (w as i32 / 2, 10), bold(TITLE_PX).pos(Pos::new(HPos::Center, VPos::Top))))?;
-    head.draw(&Text::new(format!("ground motion: {motion_name}"), (w as i32 / 2, 44), center(SUBTITLE_PX)))?;
+    head.draw(&Text::new(
+        title.to_string(),
+        (w as i32 / 2, 10),
+        bold(TITLE_PX).pos(Pos::new(HPos::Center, VPos::Top)),
+    ))?;
+    head.draw(&Text::new(
+        format!("ground motion: {motion_name}"),
+        (w as i32 / 2, 44),
+        center(SUBTITLE_PX),
+    ))?;
     Ok(body)
 }
 
 fn absmax(v: &[f64]) -> f64 {
-    v.iter().filter(|x| x.is_finite()).fold(0.0, |m, x| m.max(x.abs()))
+    v.iter()
+        .filter(|x| x.is_finite())
+        .fold(0.0, |m, x| m.max(x.abs()))
 }
 
 /// A symmetric range ±(1 + pad)·max|v| over all `vs`, never empty.
@@ -330,8 +410,16 @@ fn sym_range(vs: &[&[f64]], pad: f64) -> std::ops::Range<f64> {
 }
 
 fn span(v: &[f64]) -> std::ops::Range<f64> {
-    let lo = v.iter().copied().filter(|x| x.is_finite()).fold(f64::INFINITY, f64::min);
-    let hi = v.iter().copied().filter(|x| x.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+    let lo = v
+        .iter()
+        .copied()
+        .filter(|x| x.is_finite())
+        .fold(f64::INFINITY, f64::min);
+    let hi = v
+        .iter()
+        .copied()
+        .filter(|x| x.is_finite())
+        .fold(f64::NEG_INFINITY, f64::max);
     if lo.is_finite() && hi > lo {
         lo..hi
     } else if lo.is_finite() {
@@ -357,10 +445,18 @@ fn num(x: f64) -> String {
 /// Tick labels: rounded to a thousandth of the axis span, trailing zeros dropped.
 fn tick_formatter(range: &std::ops::Range<f64>) -> impl Fn(&f64) -> String {
     let span = (range.end - range.start).abs();
-    let digits = if span > 0.0 { (3 - span.log10().floor() as i32).clamp(0, 10) as usize } else { 3 };
+    let digits = if span > 0.0 {
+        (3 - span.log10().floor() as i32).clamp(0, 10) as usize
+    } else {
+        3
+    };
     move |v: &f64| {
         let s = format!("{v:.digits$}");
-        let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s };
+        let s = if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        };
         if s == "-0" {
             "0".into()
         } else {
@@ -462,7 +558,9 @@ fn with_legend<'a>(body: &Area<'a>, items: &[(String, Key)]) -> DrawResult<Area<
     let gap = 34;
     let widths: Vec<i32> = items
         .iter()
-        .map(|(label, _)| Ok(KEY_W + 8 + body.estimate_text_size(label, &font(LEGEND_PX))?.0 as i32))
+        .map(|(label, _)| {
+            Ok(KEY_W + 8 + body.estimate_text_size(label, &font(LEGEND_PX))?.0 as i32)
+        })
         .collect::<DrawResult<_>>()?;
     // Greedy rows.
     let mut rows: Vec<Vec<usize>> = vec![vec![]];
@@ -486,11 +584,21 @@ fn with_legend<'a>(body: &Area<'a>, items: &[(String, Key)]) -> DrawResult<Area<
         for &k in row {
             let (label, key) = &items[k];
             match *key {
-                Key::Line(c, width) => strip.draw(&PathElement::new(vec![(x, y), (x + KEY_W, y)], c.stroke_width(width)))?,
+                Key::Line(c, width) => strip.draw(&PathElement::new(
+                    vec![(x, y), (x + KEY_W, y)],
+                    c.stroke_width(width),
+                ))?,
                 Key::Dot(c) => strip.draw(&Circle::new((x + KEY_W / 2, y), 5, c.filled()))?,
-                Key::Patch(c) => strip.draw(&Rectangle::new([(x, y - 8), (x + KEY_W, y + 8)], c.filled()))?,
+                Key::Patch(c) => strip.draw(&Rectangle::new(
+                    [(x, y - 8), (x + KEY_W, y + 8)],
+                    c.filled(),
+                ))?,
             }
-            strip.draw(&Text::new(label.clone(), (x + KEY_W + 8, y), font(LEGEND_PX).pos(Pos::new(HPos::Left, VPos::Center))))?;
+            strip.draw(&Text::new(
+                label.clone(),
+                (x + KEY_W + 8, y),
+                font(LEGEND_PX).pos(Pos::new(HPos::Left, VPos::Center)),
+            ))?;
             x += widths[k] + gap;
         }
     }
@@ -500,12 +608,19 @@ fn with_legend<'a>(body: &Area<'a>, items: &[(String, Key)]) -> DrawResult<Area<
 /// Fig. 12: absolute accelerations of floor 1 and floor N, (d) solid vs (b) lighter.
 fn fig12(path: &Path, motion_name: &str, n: usize, d: &CaseRef, b: &CaseRef) -> DrawResult {
     let root = Canvas::new(path, SIZE).into_drawing_area();
-    let body = frame(&root, "Fig. 12  Absolute floor accelerations: proposed control (d) vs no damper (b)", motion_name)?;
+    let body = frame(
+        &root,
+        "Fig. 12  Absolute floor accelerations: proposed control (d) vs no damper (b)",
+        motion_name,
+    )?;
     let dc = case_color(Case::D).to_rgba();
     let bc = lighter(case_color(Case::B), 0.1).mix(0.6);
     let body = with_legend(
         &body,
-        &[(format!("{} (solid)", d.title()), Key::Line(dc, 3)), (format!("{} (lighter, on top)", b.title()), Key::Line(bc, 3))],
+        &[
+            (format!("{} (solid)", d.title()), Key::Line(dc, 3)),
+            (format!("{} (lighter, on top)", b.title()), Key::Line(bc, 3)),
+        ],
     )?;
     let floors: Vec<usize> = if n > 1 { vec![1, n] } else { vec![1] };
     let panels = body.split_evenly((floors.len(), 1));
@@ -514,13 +629,32 @@ fn fig12(path: &Path, motion_name: &str, n: usize, d: &CaseRef, b: &CaseRef) -> 
         let name = format!("plant.a[{floor}]");
         let (ad, ab) = (d.col(&name)?, b.col(&name)?);
         let t = span(&[td.as_slice(), tb.as_slice()].concat());
-        let top = if floor == n && n > 1 { " (top floor)" } else { "" };
-        let rms = |m: &Metrics| m.rms_accel.get(floor - 1).map(|v| num(*v)).unwrap_or_else(|| "-".into());
-        let caption = format!("floor {floor}{top}: RMS (d) {} m/s², (b) {} m/s²", rms(d.metrics), rms(b.metrics));
+        let top = if floor == n && n > 1 {
+            " (top floor)"
+        } else {
+            ""
+        };
+        let rms = |m: &Metrics| {
+            m.rms_accel
+                .get(floor - 1)
+                .map(|v| num(*v))
+                .unwrap_or_else(|| "-".into())
+        };
+        let caption = format!(
+            "floor {floor}{top}: RMS (d) {} m/s², (b) {} m/s²",
+            rms(d.metrics),
+            rms(b.metrics)
+        );
         let mut c = chart(panel, &caption, t, sym_range(&[&ad, &ab], 0.1))?;
         mesh(&mut c, "time [s]", &format!("a{floor} (absolute) [m/s²]"))?;
-        c.draw_series(LineSeries::new(td.iter().copied().zip(ad.iter().copied()), dc.stroke_width(1)))?;
-        c.draw_series(LineSeries::new(tb.iter().copied().zip(ab.iter().copied()), bc.stroke_width(1)))?;
+        c.draw_series(LineSeries::new(
+            td.iter().copied().zip(ad.iter().copied()),
+            dc.stroke_width(1),
+        ))?;
+        c.draw_series(LineSeries::new(
+            tb.iter().copied().zip(ab.iter().copied()),
+            bc.stroke_width(1),
+        ))?;
     }
     root.present()?;
     Ok(())
@@ -529,13 +663,27 @@ fn fig12(path: &Path, motion_name: &str, n: usize, d: &CaseRef, b: &CaseRef) -> 
 /// Fig. 13: RMS absolute acceleration of every floor, grouped bars per floor, one per case.
 fn fig13(path: &Path, motion_name: &str, n: usize, cases: &[CaseRef]) -> DrawResult {
     let root = Canvas::new(path, SIZE).into_drawing_area();
-    let body = frame(&root, "Fig. 13  RMS absolute acceleration per floor", motion_name)?;
+    let body = frame(
+        &root,
+        "Fig. 13  RMS absolute acceleration per floor",
+        motion_name,
+    )?;
     let rows = cases.len().div_ceil(2);
     let legend_h = 24 * rows as i32 + 24;
     let (top, bottom) = body.split_vertically(body.dim_in_pixel().1 as i32 - legend_h);
-    let ymax = cases.iter().flat_map(|c| c.metrics.rms_accel.iter().take(n)).copied().filter(|v| v.is_finite()).fold(0.0, f64::max);
+    let ymax = cases
+        .iter()
+        .flat_map(|c| c.metrics.rms_accel.iter().take(n))
+        .copied()
+        .filter(|v| v.is_finite())
+        .fold(0.0, f64::max);
     let ymax = if ymax > 0.0 { ymax * 1.08 } else { 1.0 };
-    let mut c = chart(&top, "(a)-(d): the paper's Fig. 13 cases (strong colours); the other cases lighter", 0.5..n as f64 + 0.5, 0.0..ymax)?;
+    let mut c = chart(
+        &top,
+        "(a)-(d): the paper's Fig. 13 cases (strong colours); the other cases lighter",
+        0.5..n as f64 + 0.5,
+        0.0..ymax,
+    )?;
     let yf = tick_formatter(&(0.0..ymax));
     let xf = move |v: &f64| {
         let r = v.round();
@@ -565,16 +713,28 @@ fn fig13(path: &Path, motion_name: &str, n: usize, cases: &[CaseRef]) -> DrawRes
         if emphasized(case) {
             (case_color(case).to_rgba(), BLACK.mix(0.8))
         } else {
-            (lighter(case_color(case), 0.55).to_rgba(), lighter(case_color(case), 0.3).to_rgba())
+            (
+                lighter(case_color(case), 0.55).to_rgba(),
+                lighter(case_color(case), 0.3).to_rgba(),
+            )
         }
     };
     for (k, cr) in cases.iter().enumerate() {
         let (fill, border) = bar_colors(cr.case);
-        let bars = cr.metrics.rms_accel.iter().take(n).enumerate().flat_map(move |(i, &v)| {
-            let x0 = (i + 1) as f64 - group / 2.0 + k as f64 * w;
-            let r = [(x0, 0.0), (x0 + w * 0.92, v)];
-            [Rectangle::new(r, fill.filled()), Rectangle::new(r, border.stroke_width(1))]
-        });
+        let bars = cr
+            .metrics
+            .rms_accel
+            .iter()
+            .take(n)
+            .enumerate()
+            .flat_map(move |(i, &v)| {
+                let x0 = (i + 1) as f64 - group / 2.0 + k as f64 * w;
+                let r = [(x0, 0.0), (x0 + w * 0.92, v)];
+                [
+                    Rectangle::new(r, fill.filled()),
+                    Rectangle::new(r, border.stroke_width(1)),
+                ]
+            });
         c.draw_series(bars)?;
     }
     // The legend, two columns under the chart, in the bars' order.
@@ -585,9 +745,20 @@ fn fig13(path: &Path, motion_name: &str, n: usize, cases: &[CaseRef]) -> DrawRes
         let y = 12 + row as i32 * 24;
         let (fill, border) = bar_colors(cr.case);
         bottom.draw(&Rectangle::new([(x, y), (x + 28, y + 16)], fill.filled()))?;
-        bottom.draw(&Rectangle::new([(x, y), (x + 28, y + 16)], border.stroke_width(1)))?;
-        let style = if emphasized(cr.case) { bold(LEGEND_PX) } else { font(LEGEND_PX) };
-        bottom.draw(&Text::new(cr.title(), (x + 38, y + 8), style.pos(Pos::new(HPos::Left, VPos::Center))))?;
+        bottom.draw(&Rectangle::new(
+            [(x, y), (x + 28, y + 16)],
+            border.stroke_width(1),
+        ))?;
+        let style = if emphasized(cr.case) {
+            bold(LEGEND_PX)
+        } else {
+            font(LEGEND_PX)
+        };
+        bottom.draw(&Text::new(
+            cr.title(),
+            (x + 38, y + 8),
+            style.pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
     }
     root.present()?;
     Ok(())
@@ -598,14 +769,21 @@ fn fig9(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
     let root = Canvas::new(path, SIZE).into_drawing_area();
     let t0 = cases[0].col("time")?;
     let (i0, i1) = strongest_window(&t0, &cases[0].col("ag")?, WINDOW);
-    let title = format!("Fig. 9  Tracking of the desired force f_d, t = {:.1}-{:.1} s", t0[i0], t0[i1 - 1]);
+    let title = format!(
+        "Fig. 9  Tracking of the desired force f_d, t = {:.1}-{:.1} s",
+        t0[i0],
+        t0[i1 - 1]
+    );
     let body = frame(&root, &title, motion_name)?;
     let fc = RGBColor(25, 75, 200).to_rgba();
     let dc = RGBColor(215, 35, 35).to_rgba();
     let body = with_legend(
         &body,
         &[
-            ("applied force f = plant.f + plant.f_act (damper + ideal actuator)".into(), Key::Line(fc, 3)),
+            (
+                "applied force f = plant.f + plant.f_act (damper + ideal actuator)".into(),
+                Key::Line(fc, 3),
+            ),
             ("desired force f_d (controller)".into(), Key::Line(dc, 3)),
         ],
     )?;
@@ -616,11 +794,21 @@ fn fig9(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
         let fd = &cr.col("ctrl.f_d")?[i0..i1];
         let f = &cr.applied_force()?[i0..i1];
         let t = &t[i0..i1];
-        let caption = format!("{}: RMS(f - f_d)/RMS(f_d) = {}", cr.title(), num(cr.metrics.tracking_error));
+        let caption = format!(
+            "{}: RMS(f - f_d)/RMS(f_d) = {}",
+            cr.title(),
+            num(cr.metrics.tracking_error)
+        );
         let mut c = chart(panel, &caption, span(t), sym_range(&[fd, f], 0.1))?;
         mesh(&mut c, "time [s]", "force [N]")?;
-        c.draw_series(LineSeries::new(t.iter().copied().zip(f.iter().copied()), fc.stroke_width(2)))?;
-        c.draw_series(LineSeries::new(t.iter().copied().zip(fd.iter().copied()), dc.stroke_width(2)))?;
+        c.draw_series(LineSeries::new(
+            t.iter().copied().zip(f.iter().copied()),
+            fc.stroke_width(2),
+        ))?;
+        c.draw_series(LineSeries::new(
+            t.iter().copied().zip(fd.iter().copied()),
+            dc.stroke_width(2),
+        ))?;
     }
     root.present()?;
     Ok(())
@@ -629,16 +817,29 @@ fn fig9(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
 /// Fig. 8: desired force against isolation-layer velocity, dissipative quadrants shaded.
 fn fig8(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
     let root = Canvas::new(path, SIZE).into_drawing_area();
-    let body = frame(&root, "Fig. 8  Desired force f_d against isolation-layer velocity", motion_name)?;
+    let body = frame(
+        &root,
+        "Fig. 8  Desired force f_d against isolation-layer velocity",
+        motion_name,
+    )?;
     let shade = RGBColor(60, 170, 80).mix(0.13);
     let mut items: Vec<(String, Key)> = cases
         .iter()
         .map(|cr| {
             let share = 100.0 * cr.metrics.dissipative_share;
-            (format!("({}) f_d samples: {share:.0} % of their energy dissipative", cr.case.letter()), Key::Dot(case_color(cr.case).to_rgba()))
+            (
+                format!(
+                    "({}) f_d samples: {share:.0} % of their energy dissipative",
+                    cr.case.letter()
+                ),
+                Key::Dot(case_color(cr.case).to_rgba()),
+            )
         })
         .collect();
-    items.push(("shaded: dissipative quadrants I and III (f_d xd[1] > 0)".into(), Key::Patch(RGBColor(60, 170, 80).mix(0.35))));
+    items.push((
+        "shaded: dissipative quadrants I and III (f_d xd[1] > 0)".into(),
+        Key::Patch(RGBColor(60, 170, 80).mix(0.35)),
+    ));
     let body = with_legend(&body, &items)?;
     let panels = body.split_evenly((1, cases.len()));
     for (panel, cr) in panels.iter().zip(cases) {
@@ -657,7 +858,13 @@ fn fig8(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
             PathElement::new(vec![(0.0, yr.start), (0.0, yr.end)], axis),
         ])?;
         let q = |s: &str, x: f64, y: f64, h: HPos, vp: VPos| {
-            Text::new(s.to_string(), (x, y), bold(22).color(&RGBColor(100, 100, 100)).pos(Pos::new(h, vp)))
+            Text::new(
+                s.to_string(),
+                (x, y),
+                bold(22)
+                    .color(&RGBColor(100, 100, 100))
+                    .pos(Pos::new(h, vp)),
+            )
         };
         let (qx, qy) = (xr.end * 0.96, yr.end * 0.96);
         c.draw_series([
@@ -679,10 +886,18 @@ fn fig5(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
     let root = Canvas::new(path, SIZE).into_drawing_area();
     let t0 = cases[0].col("time")?;
     let (i0, i1) = strongest_window(&t0, &cases[0].col("ag")?, WINDOW);
-    let title = format!("Fig. 5  MR damper hysteresis, t = {:.1}-{:.1} s", t0[i0], t0[i1 - 1]);
+    let title = format!(
+        "Fig. 5  MR damper hysteresis, t = {:.1}-{:.1} s",
+        t0[i0],
+        t0[i1 - 1]
+    );
     let body = frame(&root, &title, motion_name)?;
     // (d) last, and thinner when (c) is there, so that it stays visible over an identical (c).
-    let thin_d = if cases.iter().any(|c| c.case == Case::C) { 1 } else { 2 };
+    let thin_d = if cases.iter().any(|c| c.case == Case::C) {
+        1
+    } else {
+        2
+    };
     let style = |case: Case| {
         let c = case_color(case).to_rgba();
         if case == Case::D {
@@ -691,15 +906,26 @@ fn fig5(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
             (c.mix(0.6), 3)
         }
     };
-    let items: Vec<(String, Key)> = cases.iter().map(|cr| (cr.title(), Key::Line(style(cr.case).0, 3))).collect();
+    let items: Vec<(String, Key)> = cases
+        .iter()
+        .map(|cr| (cr.title(), Key::Line(style(cr.case).0, 3)))
+        .collect();
     let body = with_legend(&body, &items)?;
     let panels = body.split_evenly((1, 2));
     let mut data = Vec::new();
     for cr in cases {
         let m = cr.rec.rows.len();
         let (a, b) = (i0.min(m), i1.min(m));
-        let x: Vec<f64> = cr.col("plant.x[1]")?[a..b].iter().map(|x| x * 1e3).collect();
-        data.push((cr, x, cr.col("plant.xd[1]")?[a..b].to_vec(), cr.col("plant.f")?[a..b].to_vec()));
+        let x: Vec<f64> = cr.col("plant.x[1]")?[a..b]
+            .iter()
+            .map(|x| x * 1e3)
+            .collect();
+        data.push((
+            cr,
+            x,
+            cr.col("plant.xd[1]")?[a..b].to_vec(),
+            cr.col("plant.f")?[a..b].to_vec(),
+        ));
     }
     let xs: Vec<&[f64]> = data.iter().map(|d| d.1.as_slice()).collect();
     let vs: Vec<&[f64]> = data.iter().map(|d| d.2.as_slice()).collect();
@@ -707,16 +933,27 @@ fn fig5(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
     let fr = sym_range(&fs, 0.1);
     for (k, panel) in panels.iter().enumerate() {
         let (caption, xdesc, xr) = if k == 0 {
-            ("force against isolation displacement", "displacement x[1] [mm]", sym_range(&xs, 0.1))
+            (
+                "force against isolation displacement",
+                "displacement x[1] [mm]",
+                sym_range(&xs, 0.1),
+            )
         } else {
-            ("force against isolation velocity", "velocity xd[1] [m/s]", sym_range(&vs, 0.1))
+            (
+                "force against isolation velocity",
+                "velocity xd[1] [m/s]",
+                sym_range(&vs, 0.1),
+            )
         };
         let mut c = chart(panel, caption, xr, fr.clone())?;
         mesh(&mut c, xdesc, "damper force f [N]")?;
         for (cr, x, v, f) in &data {
             let horiz = if k == 0 { x } else { v };
             let (color, width) = style(cr.case);
-            c.draw_series(LineSeries::new(horiz.iter().copied().zip(f.iter().copied()), color.stroke_width(width)))?;
+            c.draw_series(LineSeries::new(
+                horiz.iter().copied().zip(f.iter().copied()),
+                color.stroke_width(width),
+            ))?;
         }
     }
     root.present()?;
@@ -730,7 +967,10 @@ mod tests {
     #[test]
     fn window_is_where_the_energy_is() {
         let t: Vec<f64> = (0..1000).map(|k| k as f64 * 0.01).collect();
-        let ag: Vec<f64> = t.iter().map(|&t| if (6.0..7.0).contains(&t) { 1.0 } else { 0.1 }).collect();
+        let ag: Vec<f64> = t
+            .iter()
+            .map(|&t| if (6.0..7.0).contains(&t) { 1.0 } else { 0.1 })
+            .collect();
         let (i0, i1) = strongest_window(&t, &ag, 2.0);
         assert!(t[i0] <= 6.0 && t[i1 - 1] >= 6.99, "{} {}", t[i0], t[i1 - 1]);
         assert!((t[i1 - 1] - t[i0] - 2.0).abs() < 0.02);

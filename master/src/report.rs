@@ -11,14 +11,27 @@ use std::path::Path;
 /// The terminal table: one row per case, the RMS acceleration of every floor and the scalar
 /// figures (peak accelerations are in the CSV and JSON files); `ratio` divides by case (b)'s.
 pub fn table(results: &[(Case, Metrics)], ratio: bool) -> String {
-    let shown = |m: &Metrics| -> Vec<(String, f64)> { m.figures().into_iter().filter(|(n, _)| !n.starts_with("peak_a")).collect() };
-    let base = results.iter().find(|(c, _)| *c == Case::B).map(|(_, m)| shown(m));
-    let Some((_, first)) = results.first() else { return String::new() };
+    let shown = |m: &Metrics| -> Vec<(String, f64)> {
+        m.figures()
+            .into_iter()
+            .filter(|(n, _)| !n.starts_with("peak_a"))
+            .collect()
+    };
+    let base = results
+        .iter()
+        .find(|(c, _)| *c == Case::B)
+        .map(|(_, m)| shown(m));
+    let Some((_, first)) = results.first() else {
+        return String::new();
+    };
     let names: Vec<String> = shown(first).into_iter().map(|(n, _)| n).collect();
     let mut s = String::new();
     let _ = write!(s, "{:<47}", "case");
     for n in &names {
-        let short = n.replace("tracking_error", "track_err").replace("dissipative_share", "dissip").replace("peak_base_shear", "peak_shear");
+        let short = n
+            .replace("tracking_error", "track_err")
+            .replace("dissipative_share", "dissip")
+            .replace("peak_base_shear", "peak_shear");
         let _ = write!(s, "{:>11}", short);
     }
     s.push('\n');
@@ -44,11 +57,19 @@ pub fn table(results: &[(Case, Metrics)], ratio: bool) -> String {
 }
 
 pub fn write_metrics_csv(path: &Path, results: &[(Case, Metrics)]) -> Result<(), String> {
-    let base = results.iter().find(|(c, _)| *c == Case::B).map(|(_, m)| m.figures());
+    let base = results
+        .iter()
+        .find(|(c, _)| *c == Case::B)
+        .map(|(_, m)| m.figures());
     let mut s = String::from("case,label,metric,value,ratio_to_b\n");
     for (case, m) in results {
         for (j, (name, v)) in m.figures().into_iter().enumerate() {
-            let r = base.as_ref().map(|b| b[j].1).filter(|b| *b != 0.0).map(|b| format!("{}", v / b)).unwrap_or_default();
+            let r = base
+                .as_ref()
+                .map(|b| b[j].1)
+                .filter(|b| *b != 0.0)
+                .map(|b| format!("{}", v / b))
+                .unwrap_or_default();
             let _ = writeln!(s, "{},\"{}\",{name},{v},{r}", case.letter(), case.label());
         }
     }
@@ -64,8 +85,16 @@ fn json_num(v: f64) -> String {
 }
 
 /// JSON written by hand: a flat, fixed shape (serde_json would add a crate for 20 lines).
-pub fn write_summary_json(path: &Path, motion: &str, extra: &[(String, String)], results: &[(Case, Metrics)]) -> Result<(), String> {
-    let base = results.iter().find(|(c, _)| *c == Case::B).map(|(_, m)| m.figures());
+pub fn write_summary_json(
+    path: &Path,
+    motion: &str,
+    extra: &[(String, String)],
+    results: &[(Case, Metrics)],
+) -> Result<(), String> {
+    let base = results
+        .iter()
+        .find(|(c, _)| *c == Case::B)
+        .map(|(_, m)| m.figures());
     let mut s = String::from("{\n");
     let _ = writeln!(s, "  \"ground_motion\": \"{}\",", motion.replace('"', "'"));
     for (k, v) in extra {
@@ -73,14 +102,30 @@ pub fn write_summary_json(path: &Path, motion: &str, extra: &[(String, String)],
     }
     s.push_str("  \"cases\": [\n");
     for (i, (case, m)) in results.iter().enumerate() {
-        let _ = writeln!(s, "    {{\"case\": \"{}\", \"label\": \"{}\",", case.letter(), case.label());
+        let _ = writeln!(
+            s,
+            "    {{\"case\": \"{}\", \"label\": \"{}\",",
+            case.letter(),
+            case.label()
+        );
         let figs = m.figures();
-        let body: Vec<String> = figs.iter().map(|(n, v)| format!("\"{n}\": {}", json_num(*v))).collect();
+        let body: Vec<String> = figs
+            .iter()
+            .map(|(n, v)| format!("\"{n}\": {}", json_num(*v)))
+            .collect();
         let _ = writeln!(s, "     \"metrics\": {{{}}},", body.join(", "));
         let ratios: Vec<String> = figs
             .iter()
             .enumerate()
-            .map(|(j, (n, v))| format!("\"{n}\": {}", base.as_ref().map(|b| b[j].1).filter(|b| *b != 0.0).map_or("null".into(), |b| json_num(v / b))))
+            .map(|(j, (n, v))| {
+                format!(
+                    "\"{n}\": {}",
+                    base.as_ref()
+                        .map(|b| b[j].1)
+                        .filter(|b| *b != 0.0)
+                        .map_or("null".into(), |b| json_num(v / b))
+                )
+            })
             .collect();
         let _ = write!(s, "     \"ratio_to_b\": {{{}}}}}", ratios.join(", "));
         s.push_str(if i + 1 < results.len() { ",\n" } else { "\n" });
@@ -93,7 +138,8 @@ pub fn write_summary_json(path: &Path, motion: &str, extra: &[(String, String)],
 /// in the shortest form that reads back to the same f64 (ryu: the std formatter is 4x slower, and
 /// a 60 s study writes 30 million numbers).
 pub fn write_record_csv(path: &Path, rec: &Record, decimation: usize) -> Result<(), String> {
-    let f = std::fs::File::create(path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
+    let f = std::fs::File::create(path)
+        .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let mut w = std::io::BufWriter::with_capacity(1 << 20, f);
     let io = |e: std::io::Error| format!("writing {}: {e}", path.display());
     writeln!(w, "{}", rec.columns.join(",")).map_err(io)?;
@@ -103,7 +149,15 @@ pub fn write_record_csv(path: &Path, rec: &Record, decimation: usize) -> Result<
             if j > 0 {
                 w.write_all(b",").map_err(io)?;
             }
-            let text = if v.is_finite() { buf.format_finite(*v) } else if v.is_nan() { "nan" } else if *v > 0.0 { "inf" } else { "-inf" };
+            let text = if v.is_finite() {
+                buf.format_finite(*v)
+            } else if v.is_nan() {
+                "nan"
+            } else if *v > 0.0 {
+                "inf"
+            } else {
+                "-inf"
+            };
             w.write_all(text.as_bytes()).map_err(io)?;
         }
         w.write_all(b"\n").map_err(io)?;

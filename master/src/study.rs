@@ -19,7 +19,18 @@ pub enum Case {
     J,
 }
 
-pub const ALL_CASES: [Case; 10] = [Case::A, Case::B, Case::C, Case::D, Case::E, Case::F, Case::G, Case::H, Case::I, Case::J];
+pub const ALL_CASES: [Case; 10] = [
+    Case::A,
+    Case::B,
+    Case::C,
+    Case::D,
+    Case::E,
+    Case::F,
+    Case::G,
+    Case::H,
+    Case::I,
+    Case::J,
+];
 
 /// How a case is set up: plant parameters, controller parameters, and which controller output
 /// drives the plant (`v` into the damper, or `f_d` / `f_sa` into the ideal actuator `f_act`).
@@ -36,7 +47,10 @@ impl Case {
     }
 
     pub fn from_letter(l: char) -> Option<Case> {
-        ALL_CASES.iter().copied().find(|c| c.letter() == l.to_ascii_lowercase())
+        ALL_CASES
+            .iter()
+            .copied()
+            .find(|c| c.letter() == l.to_ascii_lowercase())
     }
 
     pub fn label(self) -> &'static str {
@@ -57,21 +71,45 @@ impl Case {
     /// FMU parameters and connections of the case (`v_max` is the controller's vMax).
     pub fn setup(self, v_max: f64) -> CaseSetup {
         use Value::*;
-        let damper = |d: i32| vec![("damperModel", Integer(d)), ("isolationLocked", Boolean(false))];
+        let damper = |d: i32| {
+            vec![
+                ("damperModel", Integer(d)),
+                ("isolationLocked", Boolean(false)),
+            ]
+        };
         let laws = |f: i32, v: i32| vec![("forceLaw", Integer(f)), ("voltageLaw", Integer(v))];
         let (plant, controller, ideal_output) = match self {
-            Case::A => (vec![("damperModel", Integer(0)), ("isolationLocked", Boolean(true))], laws(0, 0), None),
+            Case::A => (
+                vec![
+                    ("damperModel", Integer(0)),
+                    ("isolationLocked", Boolean(true)),
+                ],
+                laws(0, 0),
+                None,
+            ),
             Case::B => (damper(0), laws(0, 0), None),
-            Case::C => (damper(1), [laws(0, 0), vec![("vConst", Real(0.0))]].concat(), None),
+            Case::C => (
+                damper(1),
+                [laws(0, 0), vec![("vConst", Real(0.0))]].concat(),
+                None,
+            ),
             Case::D => (damper(1), laws(1, 1), None),
-            Case::E => (damper(1), [laws(0, 0), vec![("vConst", Real(v_max))]].concat(), None),
+            Case::E => (
+                damper(1),
+                [laws(0, 0), vec![("vConst", Real(v_max))]].concat(),
+                None,
+            ),
             Case::F => (damper(1), laws(2, 3), None),
             Case::G => (damper(1), laws(2, 1), None),
             Case::H => (damper(1), laws(1, 2), None),
             Case::I => (damper(0), laws(1, 1), Some("f_d")),
             Case::J => (damper(0), laws(1, 1), Some("f_sa")),
         };
-        CaseSetup { plant, controller, ideal_output }
+        CaseSetup {
+            plant,
+            controller,
+            ideal_output,
+        }
     }
 }
 
@@ -125,17 +163,26 @@ fn peak(x: &[f64]) -> f64 {
 
 impl Metrics {
     pub fn from_record(r: &Record, n: usize) -> Metrics {
-        let col = |name: &str| r.column(name).unwrap_or_else(|| panic!("record lacks {name}"));
+        let col = |name: &str| {
+            r.column(name)
+                .unwrap_or_else(|| panic!("record lacks {name}"))
+        };
         let a: Vec<Vec<f64>> = (1..=n).map(|i| col(&format!("plant.a[{i}]"))).collect();
         let x1 = col("plant.x[1]");
-        let drift_peak = (1..=n).map(|i| peak(&col(&format!("plant.drift[{i}]")))).fold(0.0, f64::max);
+        let drift_peak = (1..=n)
+            .map(|i| peak(&col(&format!("plant.drift[{i}]"))))
+            .fold(0.0, f64::max);
         let f_damper = col("plant.f");
         let f_act = col("plant.f_act");
         let f_d = col("ctrl.f_d");
         let f_sa = col("ctrl.f_sa");
         // The force applied over [t_k, t_k+1]: the actuator input set at t_k plus the damper force
         // sampled at t_k+1 (the sensor sample taken with the voltage v_k chosen at t_k for f_d(t_k)).
-        let f: Vec<f64> = f_act.iter().zip(f_damper.iter().skip(1)).map(|(a, d)| a + d).collect();
+        let f: Vec<f64> = f_act
+            .iter()
+            .zip(f_damper.iter().skip(1))
+            .map(|(a, d)| a + d)
+            .collect();
         let err: Vec<f64> = f.iter().zip(&f_d).map(|(f, d)| f - d).collect();
         let rms_fd = rms(&f_d);
         let sum_sq = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>();
@@ -148,8 +195,16 @@ impl Metrics {
             peak_base_shear: peak(&col("plant.base_shear")),
             rms_force: rms(&f),
             peak_force: peak(&f),
-            tracking_error: if rms_fd > 0.0 { rms(&err) / rms_fd } else { 0.0 },
-            dissipative_share: if rms_fd > 0.0 { sum_sq(&f_sa) / sum_sq(&f_d) } else { 0.0 },
+            tracking_error: if rms_fd > 0.0 {
+                rms(&err) / rms_fd
+            } else {
+                0.0
+            },
+            dissipative_share: if rms_fd > 0.0 {
+                sum_sq(&f_sa) / sum_sq(&f_d)
+            } else {
+                0.0
+            },
         }
     }
 
@@ -183,7 +238,19 @@ pub fn recorded(n: usize) -> (Vec<String>, Vec<String>) {
         p.extend((1..=n).map(|i| format!("{s}[{i}]")));
     }
     p.extend(["f", "z", "base_shear", "v", "f_act"].map(String::from));
-    let c = ["v", "f_d", "c_d", "f_sa", "f_hat", "eps", "sigma0a_hat", "sigma2a_hat", "Fc_hat"].map(String::from).to_vec();
+    let c = [
+        "v",
+        "f_d",
+        "c_d",
+        "f_sa",
+        "f_hat",
+        "eps",
+        "sigma0a_hat",
+        "sigma2a_hat",
+        "Fc_hat",
+    ]
+    .map(String::from)
+    .to_vec();
     (p, c)
 }
 
@@ -208,7 +275,10 @@ pub fn run_case(cfg: &StudyConfig, case: Case) -> Result<(Record, Metrics), Stri
 pub fn run_case_keeping_partial(cfg: &StudyConfig, case: Case) -> Result<CaseOutcome, String> {
     let setup = case.setup(cfg.v_max);
     let mut plant = Fmu::load(&format!("plant({})", case.letter()), &cfg.plant_fmu)?;
-    let mut ctrl = Fmu::load(&format!("controller({})", case.letter()), &cfg.controller_fmu)?;
+    let mut ctrl = Fmu::load(
+        &format!("controller({})", case.letter()),
+        &cfg.controller_fmu,
+    )?;
     for (name, v) in &cfg.plant_parameters {
         plant.set_parameter(name, *v)?;
     }
@@ -226,24 +296,50 @@ pub fn run_case_keeping_partial(cfg: &StudyConfig, case: Case) -> Result<CaseOut
     let (p, c) = recorded(cfg.stories);
     let pr: Vec<&str> = p.iter().map(String::as_str).collect();
     let cr: Vec<&str> = c.iter().map(String::as_str).collect();
-    let (record, error) = lp.run_keeping_partial(&cfg.ag, cfg.h, &pr, &cr, 1).map_err(|e| format!("case ({}): {e}", case.letter()))?;
+    let (record, error) = lp
+        .run_keeping_partial(&cfg.ag, cfg.h, &pr, &cr, 1)
+        .map_err(|e| format!("case ({}): {e}", case.letter()))?;
     let metrics = Metrics::from_record(&record, cfg.stories);
-    Ok(CaseOutcome { record, metrics, error: error.map(|e| format!("case ({}): {e}", case.letter())) })
+    Ok(CaseOutcome {
+        record,
+        metrics,
+        error: error.map(|e| format!("case ({}): {e}", case.letter())),
+    })
 }
 
 /// Run `cases` on up to `threads` threads (each case loads its own FMU instances).
-pub fn run_cases(cfg: &StudyConfig, cases: &[Case], threads: usize) -> Vec<(Case, Result<(Record, Metrics), String>)> {
+pub fn run_cases(
+    cfg: &StudyConfig,
+    cases: &[Case],
+    threads: usize,
+) -> Vec<(Case, Result<(Record, Metrics), String>)> {
     run_cases_with(cfg, cases, threads, run_case)
 }
 
 /// Run `cases` on up to `threads` threads with `run` (e.g. [`run_case_keeping_partial`]).
-pub fn run_cases_with<T: Send>(cfg: &StudyConfig, cases: &[Case], threads: usize, run: fn(&StudyConfig, Case) -> Result<T, String>) -> Vec<(Case, Result<T, String>)> {
+pub fn run_cases_with<T: Send>(
+    cfg: &StudyConfig,
+    cases: &[Case],
+    threads: usize,
+    run: fn(&StudyConfig, Case) -> Result<T, String>,
+) -> Vec<(Case, Result<T, String>)> {
     let threads = threads.max(1);
     let mut out: Vec<(Case, Result<T, String>)> = Vec::new();
     for chunk in cases.chunks(threads) {
         let results: Vec<_> = std::thread::scope(|s| {
-            let hs: Vec<_> = chunk.iter().map(|&c| (c, s.spawn(move || run(cfg, c)))).collect();
-            hs.into_iter().map(|(c, h)| (c, h.join().unwrap_or_else(|_| Err(format!("case ({}) panicked", c.letter()))))).collect()
+            let hs: Vec<_> = chunk
+                .iter()
+                .map(|&c| (c, s.spawn(move || run(cfg, c))))
+                .collect();
+            hs.into_iter()
+                .map(|(c, h)| {
+                    (
+                        c,
+                        h.join()
+                            .unwrap_or_else(|_| Err(format!("case ({}) panicked", c.letter()))),
+                    )
+                })
+                .collect()
         });
         out.extend(results);
     }

@@ -45,7 +45,11 @@ pub struct Axis {
 
 impl Axis {
     pub fn new(target: Target, name: &str, values: &[f64]) -> Axis {
-        Axis { target, name: name.to_string(), values: values.to_vec() }
+        Axis {
+            target,
+            name: name.to_string(),
+            values: values.to_vec(),
+        }
     }
 
     /// Parse `NAME=V1,V2,...` (as the command line gives it).
@@ -55,12 +59,20 @@ impl Axis {
             .ok_or_else(|| format!("\"{s}\" is not NAME=V1,V2,... (e.g. Fc=0.5,0.8)"))?;
         let values = vals
             .split(',')
-            .map(|v| v.trim().parse::<f64>().map_err(|e| format!("\"{s}\": \"{v}\" is not a number: {e}")))
+            .map(|v| {
+                v.trim()
+                    .parse::<f64>()
+                    .map_err(|e| format!("\"{s}\": \"{v}\" is not a number: {e}"))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         if values.is_empty() || name.trim().is_empty() {
             return Err(format!("\"{s}\": need a name and at least one value"));
         }
-        Ok(Axis { target, name: name.trim().to_string(), values })
+        Ok(Axis {
+            target,
+            name: name.trim().to_string(),
+            values,
+        })
     }
 
     /// The column name in the CSV: `plant.NAME` or `ctrl.NAME`.
@@ -84,13 +96,21 @@ impl ParameterSet {
         if self.values.is_empty() {
             return "defaults".into();
         }
-        self.values.iter().map(|(c, v)| format!("{c}={v}")).collect::<Vec<_>>().join(";")
+        self.values
+            .iter()
+            .map(|(c, v)| format!("{c}={v}"))
+            .collect::<Vec<_>>()
+            .join(";")
     }
 }
 
 /// The full grid of `axes` (first axis outermost); one empty set when `axes` is empty.
 pub fn parameter_grid(axes: &[Axis]) -> Vec<ParameterSet> {
-    let mut sets = vec![ParameterSet { values: vec![], plant: vec![], controller: vec![] }];
+    let mut sets = vec![ParameterSet {
+        values: vec![],
+        plant: vec![],
+        controller: vec![],
+    }];
     for axis in axes {
         let mut next = Vec::with_capacity(sets.len() * axis.values.len());
         for s in &sets {
@@ -121,7 +141,10 @@ pub fn pga_scaled(motion: &Motion, pgas: &[f64]) -> Vec<Motion> {
     pgas.iter()
         .map(|&p| {
             let s = p / peak;
-            Motion { name: format!("{}@pga={p}", motion.name), ag: motion.ag.iter().map(|a| a * s).collect() }
+            Motion {
+                name: format!("{}@pga={p}", motion.name),
+                ag: motion.ag.iter().map(|a| a * s).collect(),
+            }
         })
         .collect()
 }
@@ -141,16 +164,25 @@ pub struct SweepRow {
 /// number of stories, h, vMax and the parameters common to every job (its `ag` is ignored); each
 /// set's parameters are applied after `base`'s and before the case's own (as `cosim study --ctrl`
 /// does). Rows are in the order motion, set, case (case innermost).
-pub fn sweep(base: &StudyConfig, motions: &[Motion], sets: &[ParameterSet], cases: &[Case], threads: usize) -> Vec<SweepRow> {
+pub fn sweep(
+    base: &StudyConfig,
+    motions: &[Motion],
+    sets: &[ParameterSet],
+    cases: &[Case],
+    threads: usize,
+) -> Vec<SweepRow> {
     let jobs: Vec<(usize, usize, Case)> = (0..motions.len())
         .flat_map(|m| (0..sets.len()).flat_map(move |s| cases.iter().map(move |&c| (m, s, c))))
         .collect();
-    let results: Vec<Mutex<Option<Result<Metrics, String>>>> = jobs.iter().map(|_| Mutex::new(None)).collect();
+    let results: Vec<Mutex<Option<Result<Metrics, String>>>> =
+        jobs.iter().map(|_| Mutex::new(None)).collect();
     let next = AtomicUsize::new(0);
     let threads = threads.clamp(1, jobs.len().max(1));
     let work = || loop {
         let j = next.fetch_add(1, Ordering::Relaxed);
-        let Some(&(m, s, case)) = jobs.get(j) else { break };
+        let Some(&(m, s, case)) = jobs.get(j) else {
+            break;
+        };
         let set = &sets[s];
         let cfg = StudyConfig {
             plant_fmu: base.plant_fmu.clone(),
@@ -158,12 +190,24 @@ pub fn sweep(base: &StudyConfig, motions: &[Motion], sets: &[ParameterSet], case
             stories: base.stories,
             ag: motions[m].ag.clone(),
             h: base.h,
-            plant_parameters: base.plant_parameters.iter().cloned().chain(set.plant.iter().cloned()).collect(),
-            controller_parameters: base.controller_parameters.iter().cloned().chain(set.controller.iter().cloned()).collect(),
+            plant_parameters: base
+                .plant_parameters
+                .iter()
+                .cloned()
+                .chain(set.plant.iter().cloned())
+                .collect(),
+            controller_parameters: base
+                .controller_parameters
+                .iter()
+                .cloned()
+                .chain(set.controller.iter().cloned())
+                .collect(),
             v_max: base.v_max,
         };
-        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| run_case(&cfg, case).map(|(_, metrics)| metrics)))
-            .unwrap_or_else(|_| Err(format!("case ({}) panicked", case.letter())));
+        let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            run_case(&cfg, case).map(|(_, metrics)| metrics)
+        }))
+        .unwrap_or_else(|_| Err(format!("case ({}) panicked", case.letter())));
         *results[j].lock().unwrap() = Some(r);
     };
     std::thread::scope(|sc| {
@@ -178,7 +222,10 @@ pub fn sweep(base: &StudyConfig, motions: &[Motion], sets: &[ParameterSet], case
             pga: pga(&motions[m].ag),
             set: sets[s].clone(),
             case,
-            metrics: r.into_inner().unwrap().unwrap_or_else(|| Err("not run".into())),
+            metrics: r
+                .into_inner()
+                .unwrap()
+                .unwrap_or_else(|| Err("not run".into())),
         })
         .collect()
 }
@@ -195,9 +242,11 @@ fn csv_field(s: &str) -> String {
 /// figures of an N-story study: rms_a1..N, peak_a1..N, peak_x1, ...; empty for a failed job).
 pub fn write_csv(rows: &[SweepRow], stories: usize, path: &Path) -> Result<(), String> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     }
-    let file = std::fs::File::create(path).map_err(|e| format!("cannot create {}: {e}", path.display()))?;
+    let file = std::fs::File::create(path)
+        .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
     let mut w = std::io::BufWriter::new(file);
     let io = |e: std::io::Error| format!("writing {}: {e}", path.display());
     let mut param_cols: Vec<String> = Vec::new();
@@ -226,16 +275,32 @@ pub fn write_csv(rows: &[SweepRow], stories: usize, path: &Path) -> Result<(), S
         .collect();
     writeln!(w, "{}", header.join(",")).map_err(io)?;
     for r in rows {
-        let mut f: Vec<String> = vec![csv_field(&r.motion), format!("{}", r.pga), csv_field(&r.set.label()), r.case.letter().to_string()];
+        let mut f: Vec<String> = vec![
+            csv_field(&r.motion),
+            format!("{}", r.pga),
+            csv_field(&r.set.label()),
+            r.case.letter().to_string(),
+        ];
         for c in &param_cols {
-            f.push(r.set.values.iter().find(|(n, _)| n == c).map_or(String::new(), |(_, v)| format!("{v}")));
+            f.push(
+                r.set
+                    .values
+                    .iter()
+                    .find(|(n, _)| n == c)
+                    .map_or(String::new(), |(_, v)| format!("{v}")),
+            );
         }
         match &r.metrics {
             Ok(m) => {
                 f.push(String::new());
                 let figs = m.figures();
                 if figs.len() != figure_names.len() {
-                    return Err(format!("{}: {} figures, expected {} for {stories} stories", r.motion, figs.len(), figure_names.len()));
+                    return Err(format!(
+                        "{}: {} figures, expected {} for {stories} stories",
+                        r.motion,
+                        figs.len(),
+                        figure_names.len()
+                    ));
                 }
                 f.extend(figs.into_iter().map(|(_, v)| format!("{v}")));
             }
@@ -255,7 +320,10 @@ mod tests {
 
     #[test]
     fn grid_is_the_product_first_axis_outermost() {
-        let g = parameter_grid(&[Axis::new(Target::Plant, "Fc", &[0.5, 0.8]), Axis::new(Target::Controller, "rho", &[0.05, 0.1, 0.2])]);
+        let g = parameter_grid(&[
+            Axis::new(Target::Plant, "Fc", &[0.5, 0.8]),
+            Axis::new(Target::Controller, "rho", &[0.05, 0.1, 0.2]),
+        ]);
         assert_eq!(g.len(), 6);
         assert_eq!(g[0].label(), "plant.Fc=0.5;ctrl.rho=0.05");
         assert_eq!(g[5].label(), "plant.Fc=0.8;ctrl.rho=0.2");
@@ -276,7 +344,10 @@ mod tests {
 
     #[test]
     fn pga_scaling_reaches_the_target() {
-        let m = Motion { name: "m".into(), ag: vec![0.0, -2.0, 1.0] };
+        let m = Motion {
+            name: "m".into(),
+            ag: vec![0.0, -2.0, 1.0],
+        };
         let s = pga_scaled(&m, &[1.0, 4.0]);
         assert_eq!(s[0].ag, vec![0.0, -1.0, 0.5]);
         assert_eq!(pga(&s[1].ag), 4.0);

@@ -5,8 +5,16 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn cosim(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_cosim")).current_dir(repo()).args(args).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+    let out = Command::new(env!("CARGO_BIN_EXE_cosim"))
+        .current_dir(repo())
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into(),
+        String::from_utf8_lossy(&out.stderr).into(),
+    )
 }
 
 fn repo() -> PathBuf {
@@ -21,7 +29,13 @@ fn tmp(name: &str) -> PathBuf {
 
 #[test]
 fn every_command_has_help() {
-    for cmd in [vec!["--help"], vec!["plant", "--help"], vec!["study", "--help"], vec!["run", "--help"], vec!["tune", "--help"]] {
+    for cmd in [
+        vec!["--help"],
+        vec!["plant", "--help"],
+        vec!["study", "--help"],
+        vec!["run", "--help"],
+        vec!["tune", "--help"],
+    ] {
         let (code, out, _) = cosim(&cmd);
         assert_eq!(code, 0, "{cmd:?}");
         assert!(out.contains("Usage"), "{cmd:?}: {out}");
@@ -34,23 +48,69 @@ fn every_command_has_help() {
 fn a_wrong_connection_name_is_named() {
     let d = tmp("conn");
     let out = d.join("run.csv");
-    let (code, _, err) = cosim(&["run", "--duration", "1", "--connect", "plant.f=ctrl.f_mea", "--out", out.to_str().unwrap()]);
+    let (code, _, err) = cosim(&[
+        "run",
+        "--duration",
+        "1",
+        "--connect",
+        "plant.f=ctrl.f_mea",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
     assert!(err.contains("no variable named \"f_mea\""), "{err}");
-    let (code, _, err) = cosim(&["run", "--duration", "1", "--connect", "plant.f=ctrl.v", "--out", out.to_str().unwrap()]);
+    let (code, _, err) = cosim(&[
+        "run",
+        "--duration",
+        "1",
+        "--connect",
+        "plant.f=ctrl.v",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
-    assert!(err.contains("\"v\" has causality"), "connecting to an output is refused: {err}");
-    let (code, _, err) = cosim(&["run", "--duration", "1", "--ctrl", "rho=-1", "--out", out.to_str().unwrap()]);
+    assert!(
+        err.contains("\"v\" has causality"),
+        "connecting to an output is refused: {err}"
+    );
+    let (code, _, err) = cosim(&[
+        "run",
+        "--duration",
+        "1",
+        "--ctrl",
+        "rho=-1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
     assert!(err.contains("rho") && err.contains("-1"), "{err}");
 }
 
 #[test]
 fn a_missing_file_is_named() {
-    let (code, _, err) = cosim(&["study", "--plant", "/no/such/plant.fmu", "--cases", "b", "--out", tmp("missing").to_str().unwrap()]);
+    let (code, _, err) = cosim(&[
+        "study",
+        "--plant",
+        "/no/such/plant.fmu",
+        "--cases",
+        "b",
+        "--out",
+        tmp("missing").to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
-    assert!(err.contains("/no/such/plant.fmu") && err.contains("does not exist"), "{err}");
-    let (code, _, err) = cosim(&["study", "--motion", "/no/such/record.AT2", "--cases", "b", "--out", tmp("missing2").to_str().unwrap()]);
+    assert!(
+        err.contains("/no/such/plant.fmu") && err.contains("does not exist"),
+        "{err}"
+    );
+    let (code, _, err) = cosim(&[
+        "study",
+        "--motion",
+        "/no/such/record.AT2",
+        "--cases",
+        "b",
+        "--out",
+        tmp("missing2").to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
     assert!(err.contains("/no/such/record.AT2"), "{err}");
 }
@@ -60,7 +120,15 @@ fn a_malformed_at2_file_names_the_line() {
     let d = tmp("at2");
     let f = d.join("bad.AT2");
     std::fs::write(&f, "PEER\nrecord\nACCELERATION TIME SERIES IN UNITS OF G\nNPTS=    4, DT=   .0100 SEC\n .1E-02 .2E-02\n .3E-02 x.4\n").unwrap();
-    let (code, _, err) = cosim(&["study", "--motion", f.to_str().unwrap(), "--cases", "b", "--out", d.to_str().unwrap()]);
+    let (code, _, err) = cosim(&[
+        "study",
+        "--motion",
+        f.to_str().unwrap(),
+        "--cases",
+        "b",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1);
     assert!(err.contains("line 6") && err.contains("x.4"), "{err}");
 }
@@ -71,13 +139,35 @@ fn an_fmu_error_mid_run_stops_with_the_fmus_message_and_keeps_the_rows_before_it
     let f = d.join("spike.csv");
     let mut text = String::from("time,acc\n");
     for k in 0..=3000 {
-        text.push_str(&format!("{},{}\n", k as f64 * 1e-3, if k == 1000 { 1e300 } else { 0.5 }));
+        text.push_str(&format!(
+            "{},{}\n",
+            k as f64 * 1e-3,
+            if k == 1000 { 1e300 } else { 0.5 }
+        ));
     }
     std::fs::write(&f, text).unwrap();
-    let (code, _, err) = cosim(&["study", "--motion", f.to_str().unwrap(), "--cases", "d", "--out", d.to_str().unwrap()]);
+    let (code, _, err) = cosim(&[
+        "study",
+        "--motion",
+        f.to_str().unwrap(),
+        "--cases",
+        "d",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
     assert_eq!(code, 1, "{err}");
-    assert!(err.contains("fmi2DoStep failed at t = 1"), "the time of the failure: {err}");
-    assert!(err.contains("the FMU said") && err.contains("NaN or infinite"), "the FMU's own message: {err}");
+    assert!(
+        err.contains("fmi2DoStep failed at t = 1"),
+        "the time of the failure: {err}"
+    );
+    assert!(
+        err.contains("the FMU said") && err.contains("NaN or infinite"),
+        "the FMU's own message: {err}"
+    );
     let kept = std::fs::read_to_string(d.join("case_d.csv")).unwrap();
-    assert_eq!(kept.lines().count(), 1 + 1001, "header + the rows up to t = 1 s");
+    assert_eq!(
+        kept.lines().count(),
+        1 + 1001,
+        "header + the rows up to t = 1 s"
+    );
 }

@@ -15,10 +15,26 @@ fn synthetic(case_no: usize) -> Record {
     for name in ["x", "xd", "a", "drift"] {
         columns.extend((1..=N).map(|i| format!("plant.{name}[{i}]")));
     }
-    for name in ["plant.f", "plant.z", "plant.base_shear", "plant.v", "plant.f_act"] {
+    for name in [
+        "plant.f",
+        "plant.z",
+        "plant.base_shear",
+        "plant.v",
+        "plant.f_act",
+    ] {
         columns.push(name.into());
     }
-    for name in ["v", "f_d", "c_d", "f_sa", "f_hat", "eps", "sigma0a_hat", "sigma2a_hat", "Fc_hat"] {
+    for name in [
+        "v",
+        "f_d",
+        "c_d",
+        "f_sa",
+        "f_hat",
+        "eps",
+        "sigma0a_hat",
+        "sigma2a_hat",
+        "Fc_hat",
+    ] {
         columns.push(format!("ctrl.{name}"));
     }
     let k = 1.0 + 0.2 * case_no as f64;
@@ -29,13 +45,31 @@ fn synthetic(case_no: usize) -> Record {
             let env = 1.0 + (0.7 * t).sin();
             let mut row = vec![t, env * (w * t).sin()];
             for scale in [1e-3, 1e-3 * w, 1.0, 1e-4] {
-                row.extend((1..=N).map(|i| scale * k * i as f64 * env * (w * t + 0.3 * i as f64).sin()));
+                row.extend(
+                    (1..=N).map(|i| scale * k * i as f64 * env * (w * t + 0.3 * i as f64).sin()),
+                );
             }
             let xd1 = 1e-3 * w * k * env * (w * t + 0.3).cos();
             let f = 5.0 * k * (xd1 * 50.0).tanh();
             let fd = 3.0 * k * (w * t + 0.8).sin();
-            row.extend([f, 0.0, 10.0 * (w * t).sin(), 1.0, if case_no == 8 { fd } else { 0.0 }]);
-            row.extend([1.0, fd, fd / xd1.abs().max(1e-3), if fd * xd1 > 0.0 { fd } else { 0.0 }, f, 0.1, 3e4, 10.0, 7.0]);
+            row.extend([
+                f,
+                0.0,
+                10.0 * (w * t).sin(),
+                1.0,
+                if case_no == 8 { fd } else { 0.0 },
+            ]);
+            row.extend([
+                1.0,
+                fd,
+                fd / xd1.abs().max(1e-3),
+                if fd * xd1 > 0.0 { fd } else { 0.0 },
+                f,
+                0.1,
+                3e4,
+                10.0,
+                7.0,
+            ]);
             row
         })
         .collect();
@@ -55,20 +89,48 @@ fn inspect(path: &Path) -> (u32, u32, usize) {
     let mut buf = vec![0; reader.output_buffer_size()];
     let info = reader.next_frame(&mut buf).unwrap();
     let channels = info.color_type.samples();
-    assert!(channels >= 3, "{}: unexpected colour type {:?}", path.display(), info.color_type);
-    let non_white = buf[..info.buffer_size()].chunks(channels).filter(|p| p[..3].iter().any(|&c| c < 240)).count();
+    assert!(
+        channels >= 3,
+        "{}: unexpected colour type {:?}",
+        path.display(),
+        info.color_type
+    );
+    let non_white = buf[..info.buffer_size()]
+        .chunks(channels)
+        .filter(|p| p[..3].iter().any(|&c| c < 240))
+        .count();
     (info.width, info.height, non_white)
 }
 
 #[test]
 fn all_figures_are_written_and_not_blank() {
-    let cases = [Case::A, Case::B, Case::C, Case::D, Case::E, Case::G, Case::I];
-    let records: Vec<Record> = cases.iter().enumerate().map(|(k, _)| synthetic(k)).collect();
+    let cases = [
+        Case::A,
+        Case::B,
+        Case::C,
+        Case::D,
+        Case::E,
+        Case::G,
+        Case::I,
+    ];
+    let records: Vec<Record> = cases
+        .iter()
+        .enumerate()
+        .map(|(k, _)| synthetic(k))
+        .collect();
     let metrics: Vec<Metrics> = records.iter().map(|r| Metrics::from_record(r, N)).collect();
-    let results: Vec<(Case, &Record, &Metrics)> = cases.iter().zip(&records).zip(&metrics).map(|((c, r), m)| (*c, r, m)).collect();
+    let results: Vec<(Case, &Record, &Metrics)> = cases
+        .iter()
+        .zip(&records)
+        .zip(&metrics)
+        .map(|((c, r), m)| (*c, r, m))
+        .collect();
     let dir = temp_dir("all");
     let files = write_study_plots(&dir, "synthetic sine, 2 s", N, &results).unwrap();
-    let names: Vec<String> = files.iter().map(|f| f.file_name().unwrap().to_string_lossy().into_owned()).collect();
+    let names: Vec<String> = files
+        .iter()
+        .map(|f| f.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
     assert_eq!(names, [FIG12, FIG13, FIG9, FIG8, FIG5]);
     let pixels = (SIZE.0 * SIZE.1) as usize;
     for f in &files {
@@ -76,7 +138,11 @@ fn all_figures_are_written_and_not_blank() {
         let (w, h, non_white) = inspect(f);
         assert_eq!((w, h), SIZE, "{}", f.display());
         // Axes, text and data: well above a few stray pixels, well below a filled image.
-        assert!(non_white > pixels / 50 && non_white < pixels * 9 / 10, "{}: {non_white} non-white pixels", f.display());
+        assert!(
+            non_white > pixels / 50 && non_white < pixels * 9 / 10,
+            "{}: {non_white} non-white pixels",
+            f.display()
+        );
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -93,7 +159,9 @@ fn figures_of_absent_cases_are_skipped() {
     let only_d = [(Case::D, &records[1], &metrics[1])];
     let files = write_study_plots(&dir, "synthetic", N, &only_d).unwrap();
     assert_eq!(files, [dir.join(FIG13), dir.join(FIG5)]);
-    assert!(write_study_plots(&dir, "synthetic", N, &[]).unwrap().is_empty());
+    assert!(write_study_plots(&dir, "synthetic", N, &[])
+        .unwrap()
+        .is_empty());
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -102,9 +170,18 @@ fn a_missing_column_is_an_error() {
     let mut r = synthetic(0);
     let j = r.columns.iter().position(|c| c == "ctrl.f_d").unwrap();
     r.columns[j] = "ctrl.other".into();
-    let m = Metrics { rms_accel: vec![1.0; N], ..Metrics::default() };
+    let m = Metrics {
+        rms_accel: vec![1.0; N],
+        ..Metrics::default()
+    };
     let dir = temp_dir("missing");
-    let err = write_study_plots(&dir, "synthetic", N, &[(Case::D, &r, &m), (Case::G, &r, &m)]).unwrap_err();
+    let err = write_study_plots(
+        &dir,
+        "synthetic",
+        N,
+        &[(Case::D, &r, &m), (Case::G, &r, &m)],
+    )
+    .unwrap_err();
     assert!(err.contains("ctrl.f_d"), "{err}");
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -50,7 +50,10 @@ impl BandLimitedRandom {
         let amp = self.rms * (2.0 / count as f64).sqrt();
         // Rotate each component's phasor by w dt per sample (one complex multiply instead of a
         // cosine), re-seeding the phasors exactly every 1000 samples so rounding cannot drift.
-        let rot: Vec<(f64, f64)> = comps.iter().map(|(w, _)| ((w * self.dt).cos(), (w * self.dt).sin())).collect();
+        let rot: Vec<(f64, f64)> = comps
+            .iter()
+            .map(|(w, _)| ((w * self.dt).cos(), (w * self.dt).sin()))
+            .collect();
         let mut z: Vec<(f64, f64)> = vec![(0.0, 0.0); count];
         let mut out = Vec::with_capacity(n);
         for i in 0..n {

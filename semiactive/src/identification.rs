@@ -477,8 +477,6 @@ impl Identifier {
         let phi = [z, z * v, -xd.abs() * z, xd, xd * v];
         let f_hat = self.force_at(z, xd, v);
         let eps = f_hat - f_meas;
-        self.f_hat = f_hat;
-        self.eps = eps;
 
         // Held: observer over [t, t + dt] with the sample-start theta.
         let z_next = match self.cfg.intersample {
@@ -497,9 +495,18 @@ impl Identifier {
         } else {
             dt / n2
         };
+        let mut theta = th;
         for i in 0..NUM_PARAMS {
-            self.theta[i] = (th[i] - k * g[i] * phi[i] * eps).clamp(self.th_lo[i], self.th_hi[i]);
+            theta[i] = (th[i] - k * g[i] * phi[i] * eps).clamp(self.th_lo[i], self.th_hi[i]);
         }
+        // Inputs far outside the physical range (|x'| near f64::MAX, dt = 1e300) can overflow the
+        // regressor; then the sample is dropped and the estimates stay as they were.
+        if !(theta.iter().all(|t| t.is_finite()) && z_next.is_finite() && f_hat.is_finite()) {
+            return;
+        }
+        self.f_hat = f_hat;
+        self.eps = eps;
+        self.theta = theta;
 
         // Invariant set of z with the new estimate (assumption ii).
         let zmax = self.s1 / self.theta[2];

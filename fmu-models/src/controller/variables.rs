@@ -327,6 +327,18 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
         0.0,
         "Measured damper voltage (used by the identifier only when useMeasuredVoltage)",
     );
+    // Physical ranges of the measurements (far beyond any building, within f64 arithmetic): a
+    // value outside is refused when set, so the identifier's regressor cannot overflow.
+    for (range, lim) in [(x.indices(), 100.0), (xd.indices(), 100.0)] {
+        for vr in range {
+            t.vars[vr].min = Some(-lim);
+            t.vars[vr].max = Some(lim);
+        }
+    }
+    for (vr, lim) in [(f_meas, 1e9), (v_meas, 1e3)] {
+        t.vars[vr as usize].min = Some(-lim);
+        t.vars[vr as usize].max = Some(lim);
+    }
     // Every output is computed at the sample from that sample's inputs: direct feedthrough.
     let all_inputs: Vec<u32> = x
         .indices()

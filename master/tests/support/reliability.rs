@@ -28,7 +28,11 @@ pub fn repo() -> PathBuf {
 
 pub fn fmu_path(name: &str) -> PathBuf {
     let p = repo().join("target/fmu").join(format!("{name}.fmu"));
-    assert!(p.exists(), "{} is missing: run `cargo run --release -p packer` first", p.display());
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo run --release -p packer` first",
+        p.display()
+    );
     p
 }
 
@@ -40,7 +44,10 @@ pub struct Gauss {
 
 impl Gauss {
     pub fn new(seed: u64) -> Self {
-        Gauss { state: seed ^ 0x5DEE_CE66_D1CE_4E5B, spare: None }
+        Gauss {
+            state: seed ^ 0x5DEE_CE66_D1CE_4E5B,
+            spare: None,
+        }
     }
 
     fn next_u64(&mut self) -> u64 {
@@ -85,12 +92,25 @@ pub fn metric_names(n: usize) -> (Vec<String>, Vec<String>) {
         p.extend((1..=n).map(|i| format!("{s}[{i}]")));
     }
     p.extend(["f", "z", "base_shear", "v", "f_act"].map(String::from));
-    let c = ["v", "f_d", "f_sa", "f_hat", "eps"].map(String::from).to_vec();
+    let c = ["v", "f_d", "f_sa", "f_hat", "eps"]
+        .map(String::from)
+        .to_vec();
     (p, c)
 }
 
 /// The adaptive estimates the controller outputs.
-pub const ESTIMATES: [&str; 10] = ["sigma0a_hat", "sigma0b_hat", "sigma2a_hat", "sigma2b_hat", "Fc_hat", "theta[1]", "theta[2]", "theta[3]", "theta[4]", "theta[5]"];
+pub const ESTIMATES: [&str; 10] = [
+    "sigma0a_hat",
+    "sigma0b_hat",
+    "sigma2a_hat",
+    "sigma2b_hat",
+    "Fc_hat",
+    "theta[1]",
+    "theta[2]",
+    "theta[3]",
+    "theta[4]",
+    "theta[5]",
+];
 
 /// How a closed loop is set up and how its measurements are corrupted.
 #[derive(Clone, Debug)]
@@ -110,7 +130,15 @@ pub struct LoopSpec {
 
 impl LoopSpec {
     pub fn nominal() -> Self {
-        LoopSpec { plant_params: vec![], ctrl_params: vec![], case: Case::D, noise: 0.0, noise_ref: vec![], seed: 1, delay: false }
+        LoopSpec {
+            plant_params: vec![],
+            ctrl_params: vec![],
+            case: Case::D,
+            noise: 0.0,
+            noise_ref: vec![],
+            seed: 1,
+            delay: false,
+        }
     }
 }
 
@@ -152,17 +180,38 @@ pub fn run_loop(
     let (mut plant, mut ctrl) = load_pair(spec, tag)?;
     let out = [Causality::Output];
     let inp = [Causality::Input];
-    let any = [Causality::Output, Causality::Input, Causality::Parameter, Causality::CalculatedParameter];
+    let any = [
+        Causality::Output,
+        Causality::Input,
+        Causality::Parameter,
+        Causality::CalculatedParameter,
+    ];
     let (from, to) = measured_names(STORIES);
-    let m_vr: Vec<u32> = from.iter().map(|n| plant.real_vr(n, &out)).collect::<Result<_, _>>()?;
-    let c_in: Vec<u32> = to.iter().map(|n| ctrl.real_vr(n, &inp)).collect::<Result<_, _>>()?;
+    let m_vr: Vec<u32> = from
+        .iter()
+        .map(|n| plant.real_vr(n, &out))
+        .collect::<Result<_, _>>()?;
+    let c_in: Vec<u32> = to
+        .iter()
+        .map(|n| ctrl.real_vr(n, &inp))
+        .collect::<Result<_, _>>()?;
     let v_out = ctrl.real_vr("v", &out)?;
     let v_in = plant.real_vr("v", &inp)?;
     let ag_vr = plant.real_vr("ag", &inp)?;
-    let p_vrs: Vec<u32> = plant_rec.iter().map(|n| plant.real_vr(n, &any)).collect::<Result<_, _>>()?;
-    let c_vrs: Vec<u32> = ctrl_rec.iter().map(|n| ctrl.real_vr(n, &any)).collect::<Result<_, _>>()?;
+    let p_vrs: Vec<u32> = plant_rec
+        .iter()
+        .map(|n| plant.real_vr(n, &any))
+        .collect::<Result<_, _>>()?;
+    let c_vrs: Vec<u32> = ctrl_rec
+        .iter()
+        .map(|n| ctrl.real_vr(n, &any))
+        .collect::<Result<_, _>>()?;
     if spec.noise > 0.0 && spec.noise_ref.len() != m_vr.len() {
-        return Err(format!("noise_ref has {} entries, expected {}", spec.noise_ref.len(), m_vr.len()));
+        return Err(format!(
+            "noise_ref has {} entries, expected {}",
+            spec.noise_ref.len(),
+            m_vr.len()
+        ));
     }
     let period = ag.len().saturating_sub(1).max(1);
     let mut rng = Gauss::new(spec.seed);
@@ -212,8 +261,15 @@ pub fn run_loop(
 /// A run recorded into a `Record` with the columns `master::study::Metrics::from_record` reads.
 pub fn run_recorded(spec: &LoopSpec, tag: &str, ag: &[f64]) -> Result<Record, String> {
     let (p, c) = metric_names(STORIES);
-    let columns = std::iter::once("time".to_string()).chain(std::iter::once("ag".into())).chain(p.iter().map(|s| format!("plant.{s}"))).chain(c.iter().map(|s| format!("ctrl.{s}"))).collect();
-    let mut rec = Record { columns, rows: Vec::with_capacity(ag.len()) };
+    let columns = std::iter::once("time".to_string())
+        .chain(std::iter::once("ag".into()))
+        .chain(p.iter().map(|s| format!("plant.{s}")))
+        .chain(c.iter().map(|s| format!("ctrl.{s}")))
+        .collect();
+    let mut rec = Record {
+        columns,
+        rows: Vec::with_capacity(ag.len()),
+    };
     run_loop(spec, tag, ag, ag.len(), &p, &c, |k, pv, cv| {
         let mut row = Vec::with_capacity(2 + pv.len() + cv.len());
         row.push(k as f64 * H);
@@ -242,8 +298,19 @@ pub fn measurement_rms(rec: &Record) -> Vec<f64> {
 /// s1 + s2a, s2b], Fc = s0a / a0 in [s0a_lo / a0_hi, s0a_hi / a0_lo].
 pub fn estimate_bounds(ctrl: &mut Fmu) -> Result<Vec<(f64, f64)>, String> {
     use fmi::schema::fmi2::Causality;
-    let names = ["sigma1", "sigma0a_init", "sigma0b_init", "sigma2a_init", "sigma2b_init", "Fc_init", "boundFactor"];
-    let vrs: Vec<u32> = names.iter().map(|n| ctrl.real_vr(n, &[Causality::Parameter])).collect::<Result<_, _>>()?;
+    let names = [
+        "sigma1",
+        "sigma0a_init",
+        "sigma0b_init",
+        "sigma2a_init",
+        "sigma2b_init",
+        "Fc_init",
+        "boundFactor",
+    ];
+    let vrs: Vec<u32> = names
+        .iter()
+        .map(|n| ctrl.real_vr(n, &[Causality::Parameter]))
+        .collect::<Result<_, _>>()?;
     let mut v = vec![0.0; vrs.len()];
     ctrl.get_reals(&vrs, &mut v, 0.0)?;
     let [s1, s0a, s0b, s2a, s2b, fc, bf] = [v[0], v[1], v[2], v[3], v[4], v[5], v[6]];
@@ -296,16 +363,33 @@ pub struct Soak {
 
 /// Case (d) for `minutes` simulated minutes on the random excitation `ag` (tiled), with `noise`
 /// (fraction of each measurement's RMS over a noise-free pre-run of one record length).
-pub fn soak(ag: &[f64], minutes: usize, noise: f64, seed: u64, progress: bool) -> Result<Soak, String> {
+pub fn soak(
+    ag: &[f64],
+    minutes: usize,
+    noise: f64,
+    seed: u64,
+    progress: bool,
+) -> Result<Soak, String> {
     let pre = run_recorded(&LoopSpec::nominal(), "-prerun", ag)?;
     let noise_ref = measurement_rms(&pre);
     drop(pre);
-    let spec = LoopSpec { noise, noise_ref: noise_ref.clone(), seed, ..LoopSpec::nominal() };
+    let spec = LoopSpec {
+        noise,
+        noise_ref: noise_ref.clone(),
+        seed,
+        ..LoopSpec::nominal()
+    };
     let steps = minutes * 60_000 + 1;
     let (p, _) = metric_names(STORIES);
-    let c: Vec<String> = ["v", "f_d", "f_hat"].iter().map(|s| s.to_string()).chain(ESTIMATES.iter().map(|s| s.to_string())).collect();
+    let c: Vec<String> = ["v", "f_d", "f_hat"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(ESTIMATES.iter().map(|s| s.to_string()))
+        .collect();
     let x1 = p.iter().position(|n| n == "x[1]").unwrap();
-    let a_idx: Vec<usize> = (1..=STORIES).map(|i| p.iter().position(|n| *n == format!("a[{i}]")).unwrap()).collect();
+    let a_idx: Vec<usize> = (1..=STORIES)
+        .map(|i| p.iter().position(|n| *n == format!("a[{i}]")).unwrap())
+        .collect();
     let bounds = {
         let (_, mut ctrl) = load_pair(&spec, "-bounds")?;
         ctrl.initialize(0.0)?;
@@ -318,43 +402,62 @@ pub fn soak(ag: &[f64], minutes: usize, noise: f64, seed: u64, progress: bool) -
     let (mut peak_x1, mut peak_a) = (0.0f64, 0.0f64);
     let mut rss = vec![];
     let start = std::time::Instant::now();
-    run_loop(
-        &spec,
-        "-soak",
-        ag,
-        steps,
-        &p,
-        &c,
-        |k, pv, cv| {
-            if !pv.iter().chain(cv).all(|v| v.is_finite()) {
-                non_finite += 1;
-            }
-            for (j, &e) in cv[3..].iter().enumerate() {
-                est[j].0 = est[j].0.min(e);
-                est[j].1 = est[j].1.max(e);
-                if !within(e, bounds[j]) {
-                    oob += 1;
-                    if first_oob.is_none() {
-                        first_oob = Some(format!("{} = {e} outside [{}, {}] at t = {} s", ESTIMATES[j], bounds[j].0, bounds[j].1, k as f64 * H));
-                    }
+    run_loop(&spec, "-soak", ag, steps, &p, &c, |k, pv, cv| {
+        if !pv.iter().chain(cv).all(|v| v.is_finite()) {
+            non_finite += 1;
+        }
+        for (j, &e) in cv[3..].iter().enumerate() {
+            est[j].0 = est[j].0.min(e);
+            est[j].1 = est[j].1.max(e);
+            if !within(e, bounds[j]) {
+                oob += 1;
+                if first_oob.is_none() {
+                    first_oob = Some(format!(
+                        "{} = {e} outside [{}, {}] at t = {} s",
+                        ESTIMATES[j],
+                        bounds[j].0,
+                        bounds[j].1,
+                        k as f64 * H
+                    ));
                 }
             }
-            peak_x1 = peak_x1.max(pv[x1].abs());
-            for &i in &a_idx {
-                peak_a = peak_a.max(pv[i].abs());
+        }
+        peak_x1 = peak_x1.max(pv[x1].abs());
+        for &i in &a_idx {
+            peak_a = peak_a.max(pv[i].abs());
+        }
+        if k > 0 && k % 60_000 == 0 {
+            rss.push((k / 60_000, rss_kb().unwrap_or(0)));
+            if progress {
+                eprintln!(
+                    "  minute {:>3}: VmRSS {} kB, wall {:.1} s",
+                    k / 60_000,
+                    rss.last().unwrap().1,
+                    start.elapsed().as_secs_f64()
+                );
             }
-            if k > 0 && k % 60_000 == 0 {
-                rss.push((k / 60_000, rss_kb().unwrap_or(0)));
-                if progress {
-                    eprintln!("  minute {:>3}: VmRSS {} kB, wall {:.1} s", k / 60_000, rss.last().unwrap().1, start.elapsed().as_secs_f64());
-                }
-            }
-            Ok(())
-        },
-    )?;
+        }
+        Ok(())
+    })?;
     let wall = start.elapsed();
-    let estimates = ESTIMATES.iter().zip(&est).zip(&bounds).map(|((n, e), b)| (n.to_string(), e.0, e.1, b.0, b.1)).collect();
-    Ok(Soak { steps, wall, rss, estimates, non_finite, out_of_bounds: oob, first_out_of_bounds: first_oob, peak_x1, peak_a, noise_ref })
+    let estimates = ESTIMATES
+        .iter()
+        .zip(&est)
+        .zip(&bounds)
+        .map(|((n, e), b)| (n.to_string(), e.0, e.1, b.0, b.1))
+        .collect();
+    Ok(Soak {
+        steps,
+        wall,
+        rss,
+        estimates,
+        non_finite,
+        out_of_bounds: oob,
+        first_out_of_bounds: first_oob,
+        peak_x1,
+        peak_a,
+        noise_ref,
+    })
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -376,7 +479,13 @@ pub struct BwScale {
 }
 
 impl BwScale {
-    pub const ONE: BwScale = BwScale { force: 1.0, volt: 1.0, alpha: 1.0, shape: 1.0, eta: 1.0 };
+    pub const ONE: BwScale = BwScale {
+        force: 1.0,
+        volt: 1.0,
+        alpha: 1.0,
+        shape: 1.0,
+        eta: 1.0,
+    };
 
     /// Spencer (1997) scaled, with x0 = 0 (no accumulator offset); A and n as Spencer's.
     pub fn params(&self) -> BoucWenParams {
@@ -417,7 +526,13 @@ pub struct BoucWenFit {
 }
 
 /// The scale factors `examples/robustness.rs` fits (rounded), used by the short test.
-pub const FITTED: BwScale = BwScale { force: FIT_FORCE, volt: FIT_VOLT, alpha: FIT_ALPHA, shape: FIT_SHAPE, eta: FIT_ETA };
+pub const FITTED: BwScale = BwScale {
+    force: FIT_FORCE,
+    volt: FIT_VOLT,
+    alpha: FIT_ALPHA,
+    shape: FIT_SHAPE,
+    eta: FIT_ETA,
+};
 const FIT_FORCE: f64 = 0.06368;
 const FIT_VOLT: f64 = 0.5;
 const FIT_ALPHA: f64 = 0.08839;
@@ -426,7 +541,13 @@ const FIT_ETA: f64 = 11.31;
 
 /// RMS(f_BW - f_LuGre) / RMS(f_LuGre) of `scale` on `hist` (the force scale as given).
 pub fn bouc_wen_error(scale: BwScale, hist: &DamperRecord) -> Result<f64, String> {
-    let lugre = simulate(&Damper::LuGre(LuGreParams::TABLE_I_CONVERGED), hist, V_MAX, 1e-8, 1e-10)?;
+    let lugre = simulate(
+        &Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+        hist,
+        V_MAX,
+        1e-8,
+        1e-10,
+    )?;
     let bw = simulate(&Damper::BoucWen(scale.params()), hist, V_MAX, 1e-6, 1e-9)?;
     let se: f64 = bw.iter().zip(&lugre).map(|(a, b)| (a - b).powi(2)).sum();
     let sf: f64 = lugre.iter().map(|b| b * b).sum();
@@ -448,7 +569,13 @@ pub fn damper_history(rec: &Record, seed: u64) -> DamperRecord {
         v.push(level);
     }
     let t = (0..x.len()).map(|k| k as f64 * H).collect();
-    DamperRecord { t, x, xd, v, f: vec![] }
+    DamperRecord {
+        t,
+        x,
+        xd,
+        v,
+        f: vec![],
+    }
 }
 
 /// Least-squares fit of [`BwScale`] so that the Bouc-Wen force matches the plant's LuGre damper
@@ -458,21 +585,43 @@ pub fn damper_history(rec: &Record, seed: u64) -> DamperRecord {
 /// coordinate descent on log-spaced grids (factor-2 steps until a pass over the four brings no
 /// improvement, then sqrt 2 steps likewise), a coarse search.
 pub fn fit_bouc_wen(hist: &DamperRecord) -> Result<BoucWenFit, String> {
-    let lugre = simulate(&Damper::LuGre(LuGreParams::TABLE_I_CONVERGED), hist, V_MAX, 1e-8, 1e-10)?;
+    let lugre = simulate(
+        &Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+        hist,
+        V_MAX,
+        1e-8,
+        1e-10,
+    )?;
     let rms_l = (lugre.iter().map(|f| f * f).sum::<f64>() / lugre.len() as f64).sqrt();
     let mut evaluations = 0usize;
     let mut eval = |sc: BwScale| -> Result<(f64, f64), String> {
         evaluations += 1;
-        let f1 = simulate(&Damper::BoucWen(BwScale { force: 1.0, ..sc }.params()), hist, V_MAX, 1e-6, 1e-9)?;
+        let f1 = simulate(
+            &Damper::BoucWen(BwScale { force: 1.0, ..sc }.params()),
+            hist,
+            V_MAX,
+            1e-6,
+            1e-9,
+        )?;
         let num: f64 = f1.iter().zip(&lugre).map(|(a, b)| a * b).sum();
         let den: f64 = f1.iter().map(|a| a * a).sum();
         let s = if den > 0.0 { num / den } else { 0.0 };
-        let se: f64 = f1.iter().zip(&lugre).map(|(a, b)| (s * a - b).powi(2)).sum();
+        let se: f64 = f1
+            .iter()
+            .zip(&lugre)
+            .map(|(a, b)| (s * a - b).powi(2))
+            .sum();
         let e = (se / lugre.len() as f64).sqrt() / rms_l;
         Ok((s, if s > 0.0 { e } else { f64::INFINITY }))
     };
     let (s0, e0) = eval(BwScale::ONE)?;
-    let mut best = (e0, BwScale { force: s0, ..BwScale::ONE });
+    let mut best = (
+        e0,
+        BwScale {
+            force: s0,
+            ..BwScale::ONE
+        },
+    );
     for step in [2.0f64, 2f64.sqrt()] {
         // Passes over the four coordinates until one brings no improvement (at most 10).
         for _ in 0..10 {
@@ -504,7 +653,15 @@ pub fn fit_bouc_wen(hist: &DamperRecord) -> Result<BoucWenFit, String> {
         }
     }
     let (nrmse, scale) = best;
-    Ok(BoucWenFit { scale, params: scale.params(), nrmse, nrmse_start: e0, force_start: s0, rms_lugre: rms_l, evaluations })
+    Ok(BoucWenFit {
+        scale,
+        params: scale.params(),
+        nrmse,
+        nrmse_start: e0,
+        force_start: s0,
+        rms_lugre: rms_l,
+        evaluations,
+    })
 }
 
 /// The plant parameters that select the Bouc-Wen damper with `p` and vMax = 1.25 V.
@@ -532,7 +689,11 @@ pub fn bouc_wen_plant_params(p: &BoucWenParams) -> Vec<(String, Value)> {
 
 /// The design-model perturbation: every m[i] (or k[i]) of the controller times `factor`.
 pub fn design_model_params(name: &str, factor: f64, defaults: &[f64]) -> Vec<(String, Value)> {
-    defaults.iter().enumerate().map(|(i, x)| (format!("{name}[{}]", i + 1), Value::Real(x * factor))).collect()
+    defaults
+        .iter()
+        .enumerate()
+        .map(|(i, x)| (format!("{name}[{}]", i + 1), Value::Real(x * factor)))
+        .collect()
 }
 
 /// The controller's default m[i] and k[i] (read from a fresh instance).
@@ -541,7 +702,9 @@ pub fn design_defaults() -> Result<(Vec<f64>, Vec<f64>), String> {
     let mut c = Fmu::load("controller-defaults", &fmu_path("MRDamperController"))?;
     c.initialize(0.0)?;
     let mut read = |n: &str| -> Result<Vec<f64>, String> {
-        let vrs: Vec<u32> = (1..=STORIES).map(|i| c.real_vr(&format!("{n}[{i}]"), &[Causality::Parameter])).collect::<Result<_, _>>()?;
+        let vrs: Vec<u32> = (1..=STORIES)
+            .map(|i| c.real_vr(&format!("{n}[{i}]"), &[Causality::Parameter]))
+            .collect::<Result<_, _>>()?;
         let mut v = vec![0.0; STORIES];
         c.get_reals(&vrs, &mut v, 0.0)?;
         Ok(v)

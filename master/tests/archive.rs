@@ -1,0 +1,162 @@
+//! The pre-check of FMU archives (`master::archive::check_archive`, run first by `Fmu::load`):
+//! copies of a real packed .fmu with one bad entry added ("zip slip" names) or with a broken
+//! modelDescription.xml are refused with an error naming the entry or the line; every packed .fmu
+//! passes.
+
+use master::archive::check_archive;
+use master::cosim::Fmu;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use zip::write::SimpleFileOptions;
+
+fn repo() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn packed(name: &str) -> PathBuf {
+    let p = repo().join("target/fmu").join(format!("{name}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo run --release -p packer` first",
+        p.display()
+    );
+    p
+}
+
+fn temp_dir(test: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("master-archive-{}-{test}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Copy `src` to `dst`, leaving out the entry `skip`, then add `extra` (name, content).
+fn rewrite(src: &Path, dst: &Path, skip: Option<&str>, extra: &[(&str, &[u8])]) {
+    let mut zin = zip::ZipArchive::new(std::fs::File::open(src).unwrap()).unwrap();
+    let mut zout = zip::ZipWriter::new(std::fs::File::create(dst).unwrap());
+    for i in 0..zin.len() {
+        let entry = zin.by_index_raw(i).unwrap();
+        if Some(entry.name()) == skip {
+            continue;
+        }
+        zout.raw_copy_file(entry).unwrap();
+    }
+    let opts = SimpleFileOptions::default().compression_method(zip::CompressionMethod::Stored);
+    for (name, content) in extra {
+        zout.start_file(*name, opts).unwrap();
+        zout.write_all(content).unwrap();
+    }
+    zout.finish().unwrap();
+}
+
+#[test]
+fn zip_slip_entries_are_refused_naming_the_entry() {
+    let dir = temp_dir("slip");
+    let real = packed("IsolatedStructure");
+    for (k, (name, why)) in [
+        ("../evil.txt", "\"..\" component"),
+        ("/abs.txt", "absolute path"),
+        ("a\\b.txt", "backslash"),
+        ("resources/../../evil.txt", "\"..\" component"),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let bad = dir.join(format!("bad{k}.fmu"));
+        rewrite(&real, &bad, None, &[(name, b"evil")]);
+        let e = check_archive(&bad).unwrap_err();
+        assert!(
+            e.contains(&format!("entry \"{}\"", name.escape_debug())),
+            "{name}: {e}"
+        );
+        assert!(e.contains(why), "{name}: {e}");
+        assert!(e.contains(&bad.display().to_string()), "{e}");
+        // Fmu::load refuses it before anything is extracted.
+        let e = Fmu::load("plant", &bad)
+            .err()
+            .expect("a zip-slip archive must not load");
+        assert!(
+            e.starts_with("plant: ") && e.contains(&format!("entry \"{}\"", name.escape_debug())),
+            "{e}"
+        );
+    }
+    assert!(!dir.join("../evil.txt").exists() && !Path::new("/abs.txt").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_broken_model_description_is_refused_naming_the_line() {
+    let dir = temp_dir("xml");
+    let real = packed("MRDamperController");
+    // The element opened on line 3 is closed by a mismatched tag on line 5.
+    let broken = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription fmiVersion=\"2.0\">\n  <ModelVariables>\n    <ScalarVariable name=\"x\"/>\n  </ModelVariable>\n</fmiModelDescription>\n";
+    let bad = dir.join("broken.fmu");
+    rewrite(
+        &real,
+        &bad,
+        Some("modelDescription.xml"),
+        &[("modelDescription.xml", broken.as_bytes())],
+    );
+    let e = check_archive(&bad).unwrap_err();
+    assert!(
+        e.contains("modelDescription.xml does not parse: line 5"),
+        "{e}"
+    );
+    let e = Fmu::load("ctrl", &bad)
+        .err()
+        .expect("a broken modelDescription.xml must not load");
+    assert!(e.contains("line 5"), "{e}");
+
+    // Truncated XML: the error is at the end.
+    let truncated =
+        "<?xml version=\"1.0\"?>\n<fmiModelDescription fmiVersion=\"2.0\">\n  <CoSimulation";
+    let bad2 = dir.join("truncated.fmu");
+    rewrite(
+        &real,
+        &bad2,
+        Some("modelDescription.xml"),
+        &[("modelDescription.xml", truncated.as_bytes())],
+    );
+    let e = check_archive(&bad2).unwrap_err();
+    assert!(e.contains("does not parse: line 3"), "{e}");
+
+    // No modelDescription.xml at all.
+    let bad3 = dir.join("missing.fmu");
+    rewrite(&real, &bad3, Some("modelDescription.xml"), &[]);
+    let e = check_archive(&bad3).unwrap_err();
+    assert!(e.contains("no modelDescription.xml"), "{e}");
+
+    // Not a zip archive.
+    let bad4 = dir.join("text.fmu");
+    std::fs::write(&bad4, "not a zip").unwrap();
+    assert!(check_archive(&bad4)
+        .unwrap_err()
+        .contains("not a readable zip archive"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn every_packed_fmu_passes_the_check() {
+    let dir = repo().join("target/fmu");
+    let mut n = 0;
+    for entry in std::fs::read_dir(&dir)
+        .unwrap_or_else(|e| panic!("{}: {e}: run the packer first", dir.display()))
+    {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "fmu") {
+            check_archive(&p).unwrap_or_else(|e| panic!("{e}"));
+            let zip = zip::ZipArchive::new(std::fs::File::open(&p).unwrap()).unwrap();
+            for name in zip.file_names() {
+                assert!(
+                    !name.starts_with('/')
+                        && !name.contains('\\')
+                        && !name.split('/').any(|c| c == ".."),
+                    "{}: entry {name:?}",
+                    p.display()
+                );
+            }
+            n += 1;
+        }
+    }
+    assert!(n >= 5, "only {n} .fmu files in {}", dir.display());
+}
