@@ -7,10 +7,10 @@
 //! The ratio fmi / in_process - 1 is the FMI boundary overhead (target <= 20 %). The `*_only`
 //! benchmarks split it per FMU.
 
-use benches::{controller, excitation, fmus, four_story, plant, damper, recorded_samples};
+use benches::{controller, damper, excitation, fmus, four_story, plant, recorded_samples};
 use criterion::{criterion_group, criterion_main, Criterion};
-use master::cosim::{standard_connections, Fmu, Value};
 use fmi::schema::fmi2::Causality;
+use master::cosim::{standard_connections, Fmu, Value};
 use semiactive::controller::{ControllerInputs, ControllerOutputs, ForceLaw};
 use semiactive::inverse::VoltageLaw;
 use semiactive::plant::{PlantInputs, PlantOutputs};
@@ -25,7 +25,8 @@ fn load_case_d() -> (Fmu, Fmu) {
     let mut p = Fmu::load("plant", &pp).unwrap();
     let mut c = Fmu::load("controller", &cp).unwrap();
     p.set_parameter("damperModel", Value::Integer(1)).unwrap();
-    p.set_parameter("isolationLocked", Value::Boolean(false)).unwrap();
+    p.set_parameter("isolationLocked", Value::Boolean(false))
+        .unwrap();
     c.set_parameter("forceLaw", Value::Integer(1)).unwrap();
     c.set_parameter("voltageLaw", Value::Integer(1)).unwrap();
     p.initialize(0.0).unwrap();
@@ -41,10 +42,22 @@ fn closed_loop(cr: &mut Criterion) {
     {
         let (mut p, mut c) = load_case_d();
         let (to_ctrl, to_plant) = standard_connections(4, None);
-        let from_p: Vec<u32> = to_ctrl.iter().map(|x| p.real_vr(&x.from, OUTPUT).unwrap()).collect();
-        let to_c: Vec<u32> = to_ctrl.iter().map(|x| c.real_vr(&x.to, INPUT).unwrap()).collect();
-        let from_c: Vec<u32> = to_plant.iter().map(|x| c.real_vr(&x.from, OUTPUT).unwrap()).collect();
-        let to_p: Vec<u32> = to_plant.iter().map(|x| p.real_vr(&x.to, INPUT).unwrap()).collect();
+        let from_p: Vec<u32> = to_ctrl
+            .iter()
+            .map(|x| p.real_vr(&x.from, OUTPUT).unwrap())
+            .collect();
+        let to_c: Vec<u32> = to_ctrl
+            .iter()
+            .map(|x| c.real_vr(&x.to, INPUT).unwrap())
+            .collect();
+        let from_c: Vec<u32> = to_plant
+            .iter()
+            .map(|x| c.real_vr(&x.from, OUTPUT).unwrap())
+            .collect();
+        let to_p: Vec<u32> = to_plant
+            .iter()
+            .map(|x| p.real_vr(&x.to, INPUT).unwrap())
+            .collect();
         let ag_vr = p.real_vr("ag", INPUT).unwrap();
         let mut buf = vec![0.0; from_p.len()];
         let mut k = 0usize;
@@ -69,7 +82,11 @@ fn closed_loop(cr: &mut Criterion) {
     // The same models in process, same order.
     {
         let mut p = plant(damper("lugre"));
-        let mut c = controller(four_story(), ForceLaw::BilinearHinf, VoltageLaw::AdaptiveInverse);
+        let mut c = controller(
+            four_story(),
+            ForceLaw::BilinearHinf,
+            VoltageLaw::AdaptiveInverse,
+        );
         let mut pout = PlantOutputs::zeros(4);
         let mut scratch = vec![0.0; p.dim()];
         let mut cout = ControllerOutputs::default();
@@ -77,10 +94,19 @@ fn closed_loop(cr: &mut Criterion) {
         let mut k = 0usize;
         g.bench_function("in_process", |b| {
             b.iter(|| {
-                let uc = ControllerInputs { x: &pout.x, xd: &pout.xd, f_meas: pout.f, v_meas: 0.0 };
+                let uc = ControllerInputs {
+                    x: &pout.x,
+                    xd: &pout.xd,
+                    f_meas: pout.f,
+                    v_meas: 0.0,
+                };
                 c.outputs(&uc, &mut cout);
                 c.advance(&uc, cout.v, H);
-                let up = PlantInputs { ag: ag[k % ag.len()], v: cout.v, f_act: 0.0 };
+                let up = PlantInputs {
+                    ag: ag[k % ag.len()],
+                    v: cout.v,
+                    f_act: 0.0,
+                };
                 p.step(&up, H).unwrap();
                 p.outputs(&up, &mut pout, &mut scratch);
                 k += 1;
@@ -94,9 +120,18 @@ fn closed_loop(cr: &mut Criterion) {
     {
         let (mut p, mut c) = load_case_d();
         let (to_ctrl, _) = standard_connections(4, None);
-        let from_p: Vec<u32> = to_ctrl.iter().map(|x| p.real_vr(&x.from, OUTPUT).unwrap()).collect();
-        let to_c: Vec<u32> = to_ctrl.iter().map(|x| c.real_vr(&x.to, INPUT).unwrap()).collect();
-        let pin = [p.real_vr("ag", INPUT).unwrap(), p.real_vr("v", INPUT).unwrap()];
+        let from_p: Vec<u32> = to_ctrl
+            .iter()
+            .map(|x| p.real_vr(&x.from, OUTPUT).unwrap())
+            .collect();
+        let to_c: Vec<u32> = to_ctrl
+            .iter()
+            .map(|x| c.real_vr(&x.to, INPUT).unwrap())
+            .collect();
+        let pin = [
+            p.real_vr("ag", INPUT).unwrap(),
+            p.real_vr("v", INPUT).unwrap(),
+        ];
         let v_vr = [c.real_vr("v", OUTPUT).unwrap()];
         let mut buf = vec![0.0; from_p.len()];
         let mut k = 0usize;
@@ -140,7 +175,11 @@ fn closed_loop(cr: &mut Criterion) {
         let mut k = 0usize;
         g.bench_function("plant_only/in_process", |b| {
             b.iter(|| {
-                let u = PlantInputs { ag: ag[k % ag.len()], v: 0.5, f_act: 0.0 };
+                let u = PlantInputs {
+                    ag: ag[k % ag.len()],
+                    v: 0.5,
+                    f_act: 0.0,
+                };
                 p.step(&u, H).unwrap();
                 p.outputs(&u, &mut pout, &mut scratch);
                 k += 1;

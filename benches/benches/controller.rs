@@ -11,7 +11,11 @@ use std::hint::black_box;
 fn controller_step(c: &mut Criterion) {
     let samples = recorded_samples(&excitation(20.0));
     let mut g = c.benchmark_group("controller_step_n4");
-    for (name, law) in [("none", ForceLaw::None), ("bilinear_hinf", ForceLaw::BilinearHinf), ("lqr", ForceLaw::Lqr)] {
+    for (name, law) in [
+        ("none", ForceLaw::None),
+        ("bilinear_hinf", ForceLaw::BilinearHinf),
+        ("lqr", ForceLaw::Lqr),
+    ] {
         let mut ctrl = controller(four_story(), law, VoltageLaw::AdaptiveInverse);
         let mut out = ControllerOutputs::default();
         let mut k = 0usize;

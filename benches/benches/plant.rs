@@ -18,7 +18,11 @@ fn plant_step(c: &mut Criterion) {
         let mut k = 0usize;
         g.bench_function(name, |b| {
             b.iter(|| {
-                let u = PlantInputs { ag: ag[k % ag.len()], v, f_act: 0.0 };
+                let u = PlantInputs {
+                    ag: ag[k % ag.len()],
+                    v,
+                    f_act: 0.0,
+                };
                 k += 1;
                 p.step(&u, 1e-3).unwrap();
                 p.outputs(&u, &mut out, &mut scratch);

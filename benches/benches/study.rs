@@ -30,7 +30,12 @@ fn study(c: &mut Criterion) {
         b.iter(|| {
             let r = run_cases(&cfg, &ALL_CASES, threads);
             for (case, x) in &r {
-                assert!(x.is_ok(), "case ({}): {:?}", case.letter(), x.as_ref().err());
+                assert!(
+                    x.is_ok(),
+                    "case ({}): {:?}",
+                    case.letter(),
+                    x.as_ref().err()
+                );
             }
             black_box(r.len())
         })
@@ -39,18 +44,32 @@ fn study(c: &mut Criterion) {
         b.iter(|| black_box(run_cases(&cfg, &ALL_CASES, 1).len()))
     });
     // The same ten jobs through master::sweep's shared queue instead of run_cases' fixed chunks.
-    let motions = [Motion { name: "random".into(), ag: cfg.ag.clone() }];
+    let motions = [Motion {
+        name: "random".into(),
+        ag: cfg.ag.clone(),
+    }];
     let sets = parameter_grid(&[]);
-    let base = StudyConfig { ag: vec![], ..cfg.clone() };
-    g.bench_function(format!("ten_cases_50s/sweep_queue_threads={threads}"), |b| {
-        b.iter(|| {
-            let r = sweep(&base, &motions, &sets, &ALL_CASES, threads);
-            for x in &r {
-                assert!(x.metrics.is_ok(), "case ({}): {:?}", x.case.letter(), x.metrics.as_ref().err());
-            }
-            black_box(r.len())
-        })
-    });
+    let base = StudyConfig {
+        ag: vec![],
+        ..cfg.clone()
+    };
+    g.bench_function(
+        format!("ten_cases_50s/sweep_queue_threads={threads}"),
+        |b| {
+            b.iter(|| {
+                let r = sweep(&base, &motions, &sets, &ALL_CASES, threads);
+                for x in &r {
+                    assert!(
+                        x.metrics.is_ok(),
+                        "case ({}): {:?}",
+                        x.case.letter(),
+                        x.metrics.as_ref().err()
+                    );
+                }
+                black_box(r.len())
+            })
+        },
+    );
     g.finish();
 
     // What one case pays before its first step: load (unzip, dlopen, parse) and instantiate

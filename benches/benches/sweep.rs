@@ -22,7 +22,13 @@ fn sweep_scaling(c: &mut Criterion) {
         controller_parameters: vec![],
         v_max: 1.25,
     };
-    let motions = pga_scaled(&Motion { name: "random".into(), ag: excitation(5.0) }, &[1.0, 2.0]);
+    let motions = pga_scaled(
+        &Motion {
+            name: "random".into(),
+            ag: excitation(5.0),
+        },
+        &[1.0, 2.0],
+    );
     let sets = parameter_grid(&[Axis::new(Target::Controller, "rho", &[0.05, 0.1])]);
     let cases = [Case::B, Case::D, Case::F];
     let mut g = c.benchmark_group("sweep_12_jobs_5s");

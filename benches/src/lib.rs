@@ -6,24 +6,34 @@ use semiactive::controller::{ControllerConfig, ControllerInputs, ForceLaw, MrDam
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
 use semiactive::inverse::VoltageLaw;
-use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL};
+use semiactive::plant::{
+    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
+};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use std::path::PathBuf;
 
 /// The repository root (benches run with the package directory as working directory).
 pub fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).parent().unwrap().to_path_buf()
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 /// The packed FMUs of `cargo run --release -p packer` (in target/fmu, or in $BENCH_FMU_DIR: copy
 /// them there to keep a concurrent packer run from replacing them during the benchmarks), or a
 /// panic that says how to build them.
 pub fn fmus() -> (PathBuf, PathBuf) {
-    let dir = std::env::var_os("BENCH_FMU_DIR").map_or_else(|| repo().join("target/fmu"), PathBuf::from);
+    let dir =
+        std::env::var_os("BENCH_FMU_DIR").map_or_else(|| repo().join("target/fmu"), PathBuf::from);
     let p = dir.join("IsolatedStructure.fmu");
     let c = dir.join("MRDamperController.fmu");
     for f in [&p, &c] {
-        assert!(f.is_file(), "{} is missing: run `cargo run --release -p packer` first", f.display());
+        assert!(
+            f.is_file(),
+            "{} is missing: run `cargo run --release -p packer` first",
+            f.display()
+        );
     }
     (p, c)
 }
@@ -32,7 +42,11 @@ pub fn fmus() -> (PathBuf, PathBuf) {
 /// `duration` seconds at 1 kHz. Its components have periods dividing the duration, so cycling
 /// through the samples is a continuous signal.
 pub fn excitation(duration: f64) -> Vec<f64> {
-    BandLimitedRandom { duration, ..BandLimitedRandom::default() }.samples()
+    BandLimitedRandom {
+        duration,
+        ..BandLimitedRandom::default()
+    }
+    .samples()
 }
 
 pub fn four_story() -> ShearBuilding {
@@ -69,7 +83,11 @@ pub fn damper(name: &str) -> Damper {
 
 /// The plant FMU's defaults (default tolerances) with `damper`.
 pub fn plant(damper: Damper) -> IsolatedPlant {
-    let v_max = if matches!(damper, Damper::BoucWen(_)) { 2.25 } else { LuGreParams::V_MAX };
+    let v_max = if matches!(damper, Damper::BoucWen(_)) {
+        2.25
+    } else {
+        LuGreParams::V_MAX
+    };
     IsolatedPlant::new(PlantConfig {
         building: four_story(),
         damper,
@@ -82,8 +100,16 @@ pub fn plant(damper: Damper) -> IsolatedPlant {
 }
 
 /// The controller FMU's defaults with `force_law`, `voltage_law`, on the N-story `design_model`.
-pub fn controller(design_model: ShearBuilding, force_law: ForceLaw, voltage_law: VoltageLaw) -> MrDamperController {
-    let mut cfg = ControllerConfig { design_model, force_law, ..ControllerConfig::default() };
+pub fn controller(
+    design_model: ShearBuilding,
+    force_law: ForceLaw,
+    voltage_law: VoltageLaw,
+) -> MrDamperController {
+    let mut cfg = ControllerConfig {
+        design_model,
+        force_law,
+        ..ControllerConfig::default()
+    };
     cfg.voltage.law = voltage_law;
     MrDamperController::new(cfg).unwrap()
 }
@@ -98,7 +124,12 @@ pub struct Sample {
 
 impl Sample {
     pub fn inputs(&self) -> ControllerInputs<'_> {
-        ControllerInputs { x: &self.x, xd: &self.xd, f_meas: self.f, v_meas: 0.0 }
+        ControllerInputs {
+            x: &self.x,
+            xd: &self.xd,
+            f_meas: self.f,
+            v_meas: 0.0,
+        }
     }
 }
 
@@ -111,10 +142,18 @@ pub fn recorded_samples(ag: &[f64]) -> Vec<Sample> {
     let mut scratch = vec![0.0; p.dim()];
     let mut rec = Vec::with_capacity(ag.len());
     for &a in ag {
-        let u = PlantInputs { ag: a, v: 0.5, f_act: 0.0 };
+        let u = PlantInputs {
+            ag: a,
+            v: 0.5,
+            f_act: 0.0,
+        };
         p.step(&u, 1e-3).unwrap();
         p.outputs(&u, &mut out, &mut scratch);
-        rec.push(Sample { x: out.x.clone(), xd: out.xd.clone(), f: out.f });
+        rec.push(Sample {
+            x: out.x.clone(),
+            xd: out.xd.clone(),
+            f: out.f,
+        });
     }
     rec
 }

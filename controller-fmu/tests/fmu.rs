@@ -49,12 +49,19 @@ fn instantiate(name: &str) -> Ctrl {
     let g = CString::new(fmi2_export::content_guid(&info)).unwrap();
     let c = unsafe { fmi2Instantiate(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0) };
     assert!(!c.is_null());
-    Ctrl { c, name: name.into(), info }
+    Ctrl {
+        c,
+        name: name.into(),
+        info,
+    }
 }
 
 impl Ctrl {
     fn vr(&self, name: &str) -> u32 {
-        self.info.table.find(name).unwrap_or_else(|| panic!("no {name}"))
+        self.info
+            .table
+            .find(name)
+            .unwrap_or_else(|| panic!("no {name}"))
     }
     fn set(&self, name: &str, v: f64) -> fmi2Status {
         let vr = self.vr(name);
@@ -67,7 +74,12 @@ impl Ctrl {
     fn get(&self, name: &str) -> f64 {
         let vr = self.vr(name);
         let mut v = f64::NAN;
-        assert_eq!(unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) }, fmi2OK, "{:?}", last_error(&self.name));
+        assert_eq!(
+            unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
+            fmi2OK,
+            "{:?}",
+            last_error(&self.name)
+        );
         v
     }
     fn init(&self) -> fmi2Status {
@@ -100,7 +112,10 @@ impl Ctrl {
             vals[4 + i] = 1e-2 * (i + 1) as f64 * ph.cos();
         }
         vals[8] = 5.0 * (2.0 * std::f64::consts::PI * 1.6 * t).cos();
-        assert_eq!(unsafe { fmi2SetReal(self.c, vrs.as_ptr(), 9, vals.as_ptr()) }, fmi2OK);
+        assert_eq!(
+            unsafe { fmi2SetReal(self.c, vrs.as_ptr(), 9, vals.as_ptr()) },
+            fmi2OK
+        );
     }
 }
 
@@ -112,13 +127,29 @@ fn entry_points_have_the_official_signatures() {
 #[test]
 fn bad_parameters_give_a_clear_error_at_initialization() {
     for (name, value, needle) in [
-        ("rho", 0.0, "\"rho\" = 0 is outside its allowed range (0, inf)"),
-        ("vMax", 0.0, "\"vMax\" = 0 is outside its allowed range (0, inf)"),
-        ("gammaFactor", 1.0, "\"gammaFactor\" = 1 is outside its allowed range (1, inf)"),
+        (
+            "rho",
+            0.0,
+            "\"rho\" = 0 is outside its allowed range (0, inf)",
+        ),
+        (
+            "vMax",
+            0.0,
+            "\"vMax\" = 0 is outside its allowed range (0, inf)",
+        ),
+        (
+            "gammaFactor",
+            1.0,
+            "\"gammaFactor\" = 1 is outside its allowed range (1, inf)",
+        ),
         ("rForce", 0.0, "\"rForce\" = 0"),
         ("rhoN", 0.0, "\"rhoN\" = 0"),
         ("m[2]", 0.0, "\"m[2]\" = 0"),
-        ("vConst", 2.0, "\"vConst\" = 2 is outside its allowed range [0, 1.25]"),
+        (
+            "vConst",
+            2.0,
+            "\"vConst\" = 2 is outside its allowed range [0, 1.25]",
+        ),
         ("gamma", 1.0, "gamma_min"),
     ] {
         let c = instantiate(&format!("bad-{name}"));
@@ -127,10 +158,21 @@ fn bad_parameters_give_a_clear_error_at_initialization() {
         assert!(c.err().contains(needle), "{name}: {}", c.err());
     }
     // Refused when set: negative gains, L < 0, negative weights (declared min 0).
-    for (name, value) in [("Gamma[1]", -1.0), ("L", -0.1), ("qAccel", -1.0), ("m0", -1.0), ("rho", -1.0), ("delta", -1.0)] {
+    for (name, value) in [
+        ("Gamma[1]", -1.0),
+        ("L", -0.1),
+        ("qAccel", -1.0),
+        ("m0", -1.0),
+        ("rho", -1.0),
+        ("delta", -1.0),
+    ] {
         let c = instantiate(&format!("bad-set-{name}"));
         assert_eq!(c.set(name, value), fmi2Error, "{name} = {value} accepted");
-        assert!(c.err().contains(&format!("\"{name}\" = {value}")), "{}", c.err());
+        assert!(
+            c.err().contains(&format!("\"{name}\" = {value}")),
+            "{}",
+            c.err()
+        );
     }
     let c = instantiate("bad-law");
     assert_eq!(c.set_int("forceLaw", 3), fmi2Error);
@@ -148,7 +190,10 @@ fn the_design_follows_the_parameters_set_before_initialization() {
     let b = instantiate("design-stiffer");
     assert_eq!(b.set("k[1]", 2.0 * 0.89e3), fmi2OK);
     assert_eq!(b.init(), fmi2OK);
-    assert!((b.get("gamma_min") - g_default).abs() > 1e-3 * g_default, "a changed design model must change gamma_min");
+    assert!(
+        (b.get("gamma_min") - g_default).abs() > 1e-3 * g_default,
+        "a changed design model must change gamma_min"
+    );
     let l = instantiate("design-lqr");
     assert_eq!(l.set_int("forceLaw", 2), fmi2OK);
     assert_eq!(l.init(), fmi2OK);
@@ -175,7 +220,9 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
     let c = instantiate("restore");
     assert_eq!(c.set("rho", 0.1), fmi2OK);
     assert_eq!(c.init(), fmi2OK);
-    let names = ["v", "f_d", "c_d", "f_hat", "z_hat", "eps", "theta[1]", "theta[3]", "Fc_hat"];
+    let names = [
+        "v", "f_d", "c_d", "f_hat", "z_hat", "eps", "theta[1]", "theta[3]", "Fc_hat",
+    ];
     let vrs: Vec<u32> = names.iter().map(|n| c.vr(n)).collect();
     let inputs = c.input_vrs();
     let run = |from: usize, to: usize| -> Vec<f64> {
@@ -184,7 +231,10 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
         for k in from..to {
             c.set_state(&inputs, k);
             unsafe {
-                assert_eq!(fmi2GetReal(c.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()), fmi2OK);
+                assert_eq!(
+                    fmi2GetReal(c.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
+                    fmi2OK
+                );
                 assert_eq!(fmi2DoStep(c.c, k as f64 * 1e-3, 1e-3, 1), fmi2OK);
             }
             all.extend_from_slice(&out);
@@ -199,9 +249,15 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
     let before = ALLOCS.with(|a| a.get());
     let again = run(300, 800);
     let allocs = ALLOCS.with(|a| a.get()) - before - 2; // the two Vecs of `run` itself
-    assert!(first.iter().zip(&again).all(|(a, b)| a.to_bits() == b.to_bits()));
+    assert!(first
+        .iter()
+        .zip(&again)
+        .all(|(a, b)| a.to_bits() == b.to_bits()));
     assert!(first.iter().any(|v| *v != 0.0));
-    assert_eq!(allocs, 0, "{allocs} allocations in 500 steps (fmi2SetReal, fmi2GetReal, fmi2DoStep)");
+    assert_eq!(
+        allocs, 0,
+        "{allocs} allocations in 500 steps (fmi2SetReal, fmi2GetReal, fmi2DoStep)"
+    );
     unsafe { fmi2FreeFMUstate(c.c, &mut s) };
 }
 
@@ -212,9 +268,15 @@ fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
     let mut s: fmi2FMUstate = null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(c.c, &mut s) }, fmi2OK);
     let mut size = 0;
-    assert_eq!(unsafe { fmi2SerializedFMUstateSize(c.c, s, &mut size) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializedFMUstateSize(c.c, s, &mut size) },
+        fmi2OK
+    );
     let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(unsafe { fmi2SerializeFMUstate(c.c, s, bytes.as_mut_ptr(), size) }, fmi2OK);
+    assert_eq!(
+        unsafe { fmi2SerializeFMUstate(c.c, s, bytes.as_mut_ptr(), size) },
+        fmi2OK
+    );
     let deser = |b: &[fmi2Byte]| {
         let mut out: fmi2FMUstate = null_mut();
         let st = unsafe { fmi2DeSerializeFMUstate(c.c, b.as_ptr(), b.len(), &mut out) };
@@ -240,9 +302,16 @@ fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
         values: vec![0.0; 10],
         model: vec![0.0],
     }
-    .serialize("IsolatedStructure", "{00000000-0000-0000-0000-000000000000}");
+    .serialize(
+        "IsolatedStructure",
+        "{00000000-0000-0000-0000-000000000000}",
+    );
     let foreign: Vec<fmi2Byte> = foreign.into_iter().map(|b| b as fmi2Byte).collect();
     assert_eq!(deser(&foreign), fmi2Error);
-    assert!(c.err().contains("belongs to FMU \"IsolatedStructure\""), "{}", c.err());
+    assert!(
+        c.err().contains("belongs to FMU \"IsolatedStructure\""),
+        "{}",
+        c.err()
+    );
     unsafe { fmi2FreeFMUstate(c.c, &mut s) };
 }
