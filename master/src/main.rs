@@ -45,6 +45,30 @@ struct MotionArgs {
     step: f64,
 }
 
+impl MotionArgs {
+    /// The ground motion these arguments name, with `seed` instead of `--seed` if given.
+    fn load(&self, seed: Option<u64>) -> Result<motion::Motion, String> {
+        let req = MotionRequest {
+            motion: &self.motion,
+            unit: motion::parse_unit(&self.unit)?,
+            pga: self.pga,
+            duration: self.duration,
+            seed: seed.unwrap_or(self.seed),
+            rms: self.rms,
+            h: self.step,
+        };
+        motion::load(&req, &repo())
+    }
+
+    /// The same arguments without `--pga` (the sweep scales by its own PGA list).
+    fn without_pga(&self) -> MotionArgs {
+        MotionArgs {
+            pga: None,
+            ..self.clone()
+        }
+    }
+}
+
 #[derive(Args, Clone)]
 struct FmuArgs {
     /// Plant FMU
@@ -206,19 +230,9 @@ fn sweep_cmd(
     out: PathBuf,
 ) -> Result<(), String> {
     use master::sweep::{self, Axis, Target};
-    let unit = motion::parse_unit(&motion.unit)?;
     let mut motions = vec![];
     for &seed in &seeds {
-        let req = MotionRequest {
-            motion: &motion.motion,
-            unit,
-            pga: None,
-            duration: motion.duration,
-            seed,
-            rms: motion.rms,
-            h: motion.step,
-        };
-        let mut m = motion::load(&req, &repo())?;
+        let mut m = motion.without_pga().load(Some(seed))?;
         if seeds.len() > 1 {
             m.name = format!("{} seed {seed}", motion.motion);
         }
@@ -361,17 +375,7 @@ fn study(
     out: PathBuf,
     decimation: usize,
 ) -> Result<(), String> {
-    let unit = motion::parse_unit(&motion.unit)?;
-    let req = MotionRequest {
-        motion: &motion.motion,
-        unit,
-        pga: motion.pga,
-        duration: motion.duration,
-        seed: motion.seed,
-        rms: motion.rms,
-        h: motion.step,
-    };
-    let m = motion::load(&req, &repo())?;
+    let m = motion.load(None)?;
     let cases: Vec<Case> = cases
         .chars()
         .map(|c| Case::from_letter(c).ok_or(format!("unknown case \"{c}\" (use a-j)")))
@@ -591,17 +595,7 @@ fn run(
     out: PathBuf,
 ) -> Result<(), String> {
     use master::cosim::{parse_connection, standard_connections, ClosedLoop, Fmu};
-    let unit = motion::parse_unit(&motion.unit)?;
-    let req = MotionRequest {
-        motion: &motion.motion,
-        unit,
-        pga: motion.pga,
-        duration: motion.duration,
-        seed: motion.seed,
-        rms: motion.rms,
-        h: motion.step,
-    };
-    let m = motion::load(&req, &repo())?;
+    let m = motion.load(None)?;
     let (to_ctrl, to_plant) = if connect.is_empty() {
         standard_connections(fmus.stories, None)
     } else {
@@ -802,17 +796,7 @@ fn main() -> ExitCode {
                     out,
                 },
         } => (|| {
-            let unit = motion::parse_unit(&motion.unit)?;
-            let req = MotionRequest {
-                motion: &motion.motion,
-                unit,
-                pga: motion.pga,
-                duration: motion.duration,
-                seed: motion.seed,
-                rms: motion.rms,
-                h: motion.step,
-            };
-            let m = motion::load(&req, &repo())?;
+            let m = motion.load(None)?;
             let sel = case.map(String::from).or(set).or(ssd).unwrap_or_default();
             let rec = master::ssp::run_ssp(&ssp, &sel, &m.ag, motion.step)?;
             if let Some(dir) = out.parent() {
