@@ -5,30 +5,11 @@ use fmi2_export::testing::{callbacks, last_error};
 use fmi2_export::types::*;
 use mr_damper_controller::*;
 use semiactive::structure::StructureFile;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
-struct Counting;
-thread_local! {
-    static ALLOCS: Cell<usize> = const { Cell::new(0) };
-}
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCS.with(|c| c.set(c.get() + 1));
-        System.alloc(l)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        System.dealloc(p, l)
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        ALLOCS.with(|c| c.set(c.get() + 1));
-        System.realloc(p, l, n)
-    }
-}
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
 
 struct Ctrl {
     c: fmi2Component,
@@ -246,9 +227,9 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
     assert_eq!(unsafe { fmi2GetFMUstate(c.c, &mut s) }, fmi2OK);
     let first = run(300, 800);
     assert_eq!(unsafe { fmi2SetFMUstate(c.c, s) }, fmi2OK);
-    let before = ALLOCS.with(|a| a.get());
+    let before = fmi2_export::testing::allocations();
     let again = run(300, 800);
-    let allocs = ALLOCS.with(|a| a.get()) - before - 2; // the two Vecs of `run` itself
+    let allocs = fmi2_export::testing::allocations() - before - 2; // the two Vecs of `run` itself
     assert!(first
         .iter()
         .zip(&again)

@@ -6,34 +6,11 @@ use fmi2_export::types::*;
 use mr_damper::*;
 use semiactive::damper::fit::{simulate, DamperRecord};
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
-// Allocations counted per thread, so that tests running in parallel do not disturb each other.
-struct Counting;
-
-thread_local! {
-    static COUNT: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        COUNT.with(|c| c.set(c.get() + 1));
-        System.alloc(l)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        System.dealloc(p, l)
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        COUNT.with(|c| c.set(c.get() + 1));
-        System.realloc(p, l, n)
-    }
-}
-
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
 
 struct Fmu {
     c: fmi2Component,
@@ -384,7 +361,7 @@ fn do_step_does_not_allocate() {
     for model in [1, 2] {
         let p = ready(&format!("alloc-{model}"), model);
         let (x_vr, xd_vr, v_vr, f_vr) = (p.vr("x"), p.vr("xd"), p.vr("v"), p.vr("f"));
-        let before = COUNT.with(|c| c.get());
+        let before = fmi2_export::testing::allocations();
         let mut f = 0.0;
         let mut sum = 0.0;
         for k in 0..2000 {
@@ -398,7 +375,7 @@ fn do_step_does_not_allocate() {
             }
             sum += f.abs();
         }
-        let after = COUNT.with(|c| c.get());
+        let after = fmi2_export::testing::allocations();
         assert!(sum > 0.0);
         assert_eq!(
             after - before,

@@ -164,3 +164,31 @@ macro_rules! check_official_signatures {
         let _: sys::fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
     }};
 }
+
+thread_local! {
+    static ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+/// A global allocator that counts allocations and reallocations per thread (so tests running in
+/// parallel do not disturb each other). Install it in a test crate with
+/// `#[global_allocator] static A: CountingAllocator = CountingAllocator;` and read [`allocations`].
+pub struct CountingAllocator;
+
+unsafe impl std::alloc::GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, l: std::alloc::Layout) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        std::alloc::System.alloc(l)
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: std::alloc::Layout) {
+        std::alloc::System.dealloc(p, l)
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: std::alloc::Layout, n: usize) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        std::alloc::System.realloc(p, l, n)
+    }
+}
+
+/// Allocations made on this thread so far (with [`CountingAllocator`] installed).
+pub fn allocations() -> usize {
+    ALLOCATIONS.with(|c| c.get())
+}

@@ -3,31 +3,9 @@
 
 mod common;
 use common::*;
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
-struct Counting;
-
-thread_local! {
-    static COUNT: Cell<usize> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        COUNT.with(|c| c.set(c.get() + 1));
-        System.alloc(l)
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        System.dealloc(p, l)
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
-        COUNT.with(|c| c.set(c.get() + 1));
-        System.realloc(p, l, n)
-    }
-}
 
 #[global_allocator]
-static GLOBAL: Counting = Counting;
+static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
 
 #[test]
 fn do_step_does_not_allocate() {
@@ -39,7 +17,7 @@ fn do_step_does_not_allocate() {
         }
         p.init();
         let (ag_vr, v_vr, x_vr) = (p.vr("ag"), p.vr("v"), p.vr("x[1]"));
-        let before = COUNT.with(|c| c.get());
+        let before = fmi2_export::testing::allocations();
         let mut x = 0.0;
         for k in 0..2000 {
             unsafe {
@@ -53,7 +31,7 @@ fn do_step_does_not_allocate() {
                 isolated_structure::fmi2GetReal(p.c, &x_vr, 1, &mut x);
             }
         }
-        let after = COUNT.with(|c| c.get());
+        let after = fmi2_export::testing::allocations();
         assert!(x != 0.0);
         assert_eq!(
             after - before,
