@@ -29,3 +29,52 @@ pub const CONNECTION_DIAGRAM: &str = r#"<h2>The coupled system (SPEC section 4)<
 <p>At each communication point t_k: read the plant's outputs, set the controller's inputs, read the
 controller's v, set the plant's v, then doStep both from t_k to t_k + h (h = 1 ms).</p>
 "#;
+
+/// The SI units of `names` (exponents of kg, m, s, A), from one registry; panics on a name that is
+/// not in it (a programming error caught by every FMU's tests).
+pub fn units(names: &[&'static str]) -> Vec<fmi2_export::Unit> {
+    const REGISTRY: &[(&str, i32, i32, i32, i32)] = &[
+        ("m", 0, 1, 0, 0),
+        ("m/s", 0, 1, -1, 0),
+        ("m/s2", 0, 1, -2, 0),
+        ("kg", 1, 0, 0, 0),
+        ("N", 1, 1, -2, 0),
+        ("N/m", 1, 0, -2, 0),
+        ("N.s/m", 1, 0, -1, 0),
+        ("N.s/m2", 1, -1, -1, 0),
+        ("V", 1, 2, -3, -1),
+        ("N/V", 0, -1, 1, 1),
+        ("N/(m.V)", 0, -2, 1, 1),
+        ("N.s/(m.V)", 0, -2, 2, 1),
+        ("1/m2", 0, -2, 0, 0),
+        ("1/s", 0, 0, -1, 0),
+        ("Hz", 0, 0, -1, 0),
+        ("s4/m2", 0, -2, 4, 0),
+    ];
+    names
+        .iter()
+        .map(|n| {
+            let &(name, kg, m, s, a) = REGISTRY
+                .iter()
+                .find(|u| u.0 == *n)
+                .unwrap_or_else(|| panic!("unit {n} is not in the registry"));
+            fmi2_export::Unit { name, kg, m, s, a }
+        })
+        .collect()
+}
+
+/// The structure description in an FMU's resources folder, or the built-in four-story model.
+pub fn structure_from_resources(
+    resources: Option<&std::path::Path>,
+    file: &str,
+) -> Result<semiactive::structure::StructureFile, String> {
+    use semiactive::structure::StructureFile;
+    match resources.map(|r| r.join(file)).filter(|p| p.exists()) {
+        Some(path) => {
+            let text = std::fs::read_to_string(&path)
+                .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            StructureFile::parse(&text).map_err(|e| format!("{}: {e}", path.display()))
+        }
+        None => Ok(StructureFile::four_story_lab()),
+    }
+}

@@ -145,8 +145,7 @@ impl Model for MrDamperControllerFmu {
     const OUTPUTS_DEPEND_ON_INPUTS: bool = true;
 
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
-        let structure =
-            crate::damper_parameters::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
+        let structure = crate::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
         Ok(Self::for_structure(&structure))
     }
 

@@ -62,7 +62,7 @@ pub struct Layout {
 }
 
 pub fn units() -> Vec<Unit> {
-    crate::damper_parameters::units(&[
+    crate::units(&[
         "m",
         "m/s",
         "kg",

@@ -23,7 +23,7 @@ pub struct Layout {
 
 /// SI units used by this FMU.
 pub fn units() -> Vec<Unit> {
-    damper_parameters::units(&[
+    crate::units(&[
         "m",
         "m/s",
         "N",

@@ -102,8 +102,7 @@ impl IsolatedStructure {
 
 impl Model for IsolatedStructure {
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
-        let structure =
-            crate::damper_parameters::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
+        let structure = crate::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
         Ok(Self::for_structure(&structure))
     }
 
