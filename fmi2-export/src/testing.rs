@@ -48,14 +48,9 @@ pub fn init() {
 /// canNotUseMemoryManagementFunctions).
 pub fn callbacks() -> fmi2CallbackFunctions {
     init();
-    // SAFETY: fmi-sys's handler has exactly the fmi2CallbackLogger signature; the two type
-    // aliases differ only by crate.
-    let logger: fmi2CallbackLogger = unsafe {
-        std::mem::transmute(Some(
-            fmi_sys::fmi2::logger::callback_logger_handler
-                as unsafe extern "C" fn(_, _, _, _, _, ...),
-        ))
-    };
+    // fmi-sys's C handler has exactly the fmi2CallbackLogger type (the aliases resolve to the same
+    // function-pointer type), which the compiler checks here.
+    let logger: fmi2CallbackLogger = Some(fmi_sys::fmi2::logger::callback_logger_handler);
     fmi2CallbackFunctions {
         logger,
         allocateMemory: None,

@@ -123,28 +123,28 @@ impl Fmu {
         }
         let import = shared_import(name, path)?;
         let md = import.model_description();
-        let vars = md
-            .model_variables
-            .variables
-            .iter()
-            .map(|v| {
-                let kind = match v.elem {
-                    ScalarVariableElement::Real { .. } => VarKind::Real,
-                    ScalarVariableElement::Integer { .. }
-                    | ScalarVariableElement::Enumeration { .. } => VarKind::Integer,
-                    ScalarVariableElement::Boolean { .. } => VarKind::Boolean,
-                    _ => VarKind::Other,
-                };
-                (
-                    v.name.clone(),
-                    VarInfo {
-                        vr: v.value_reference,
-                        causality: v.causality.clone(),
-                        kind,
-                    },
-                )
-            })
-            .collect();
+        let vars =
+            md.model_variables
+                .variables
+                .iter()
+                .map(|v| {
+                    let kind = match v.elem {
+                        ScalarVariableElement::Real { .. } => VarKind::Real,
+                        ScalarVariableElement::Integer { .. }
+                        | ScalarVariableElement::Enumeration => VarKind::Integer,
+                        ScalarVariableElement::Boolean { .. } => VarKind::Boolean,
+                        _ => VarKind::Other,
+                    };
+                    (
+                        v.name.clone(),
+                        VarInfo {
+                            vr: v.value_reference,
+                            causality: v.causality.clone(),
+                            kind,
+                        },
+                    )
+                })
+                .collect();
         let inst = import
             .instantiate_cs(name, false, false)
             .map_err(|e| fmi_err(name, "fmi2Instantiate", None, e))?;
