@@ -1,9 +1,9 @@
 """The SSP 1.0 archive of the coupled system (docs/ssp.md), run by FMPy and by the Rust master.
 
-The archive is written by `cargo run --release -p master --example ssp -- write` from the packed
+The archive is written by `cosim ssp write` from the packed
 FMUs in target/fmu. The same archive is then run
 
-* by the Rust master (`--example ssp -- run --case X`, SPEC 4 order through master::ssp::run_ssp),
+* by the Rust master (`cosim ssp run --case X`, SPEC 4 order through master::ssp::run_ssp),
   on a ground motion given as a CSV file (sum of sines, ramped in from ag(0) = 0), and
 * by `fmpy.ssp.simulation.simulate_ssp` with exactly the ag column the Rust run used.
 
@@ -76,7 +76,7 @@ def example_command() -> list[str]:
     exe = os.environ.get("SSP_EXAMPLE_BIN")
     if exe:
         return shlex.split(exe)
-    return ["cargo", "run", "--release", "-q", "-p", "master", "--example", "ssp", "--"]
+    return ["cargo", "run", "--release", "-q", "-p", "master", "--bin", "cosim", "--", "ssp"]
 
 
 def run_example(*args: str) -> None:
