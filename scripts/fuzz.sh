@@ -16,8 +16,8 @@
 #   scripts/fuzz.sh --long N        campaign of N sequences under valgrind (about 7 sequences/s),
 #                                   seed 2 unless --seed is given; then the closed-loop memcheck
 #   scripts/fuzz.sh --long N --no-valgrind   the same campaign natively (about 700 sequences/s)
-#   options: --seed S, --skip-cosim (fuzzer only), --ci (use the ordinary release build instead of
-#            a debug-info build in target/fuzz: what scripts/test.sh runs), --extreme (also step
+#   options: --seed S, --skip-cosim (fuzzer only), --ci (use the FMUs scripts/test.sh packed and
+#            the ordinary release build instead of a debug-info build in target/fuzz), --extreme (also step
 #            sizes 1e15..f64::MAX and inputs +-1e300, +-f64::MAX; see tests/fuzz-fmi/README.md)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -43,16 +43,14 @@ done
 seed="${seed_arg:-$seed}"
 
 if [ "$valgrind" = 1 ] && ! command -v valgrind >/dev/null; then
-    if [ "$(id -u)" = 0 ]; then
-        apt-get install -y valgrind >/dev/null || { apt-get update >/dev/null && apt-get install -y valgrind >/dev/null; }
-    else
-        echo "fuzz.sh: valgrind is missing (apt-get install -y valgrind)" >&2
-        exit 2
-    fi
+    echo "fuzz.sh: valgrind is missing: run scripts/setup-system.sh test (it installs it)" >&2
+    exit 2
 fi
 
-echo "== pack the FMUs"
-cargo run --release --quiet -p packer
+if [ "$ci" = 0 ]; then
+    echo "== pack the FMUs"
+    cargo run --release --quiet -p packer
+fi
 
 if [ "$ci" = 1 ]; then
     # CI: the ordinary release build (symbols, no line numbers), so nothing is compiled twice.

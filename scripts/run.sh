@@ -10,7 +10,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-bash scripts/setup-system.sh
+bash scripts/setup-system.sh run
 bash scripts/python-env.sh
 
 cargo run --release --quiet -p packer

@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # Every test of the project (what CI runs through .ci/run):
-#   1. system packages and the project's Python environment (.venv, pinned requirements.txt)
-#   2. pack the FMUs (target/fmu/*.fmu)
+#   1. set-up, checked before anything is built: system packages (scripts/setup-system.sh) and the
+#      project's Python environment (.venv, pinned requirements.txt)
+#   2. pack the FMUs once (target/fmu/*.fmu); everything below uses these archives
 #   3. cargo test for the workspace: physics, export layer through the C API, packed FMUs
 #      loaded by the `fmi` crate and compared bit for bit, committed model descriptions current
 #   4. the release-only identification tests (one hour of simulated time); the fixed-seed FMI
 #      call-sequence fuzzing campaign and a closed-loop run under valgrind memcheck
 #   5. pytest: fmpy validate + fmutool -check on every FMU, fmpy simulate, the FMUs against an
 #      independent SciPy reference, the controller design against SciPy/python-control
+# With CI=true a test that skips is a failure (a missing record or tool must not pass unseen).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-bash scripts/setup-system.sh
+bash scripts/setup-system.sh test
 bash scripts/python-env.sh
 PY=.venv/bin/python
+mkdir -p target
 
 echo "== pack the FMUs"
 cargo run --release --quiet -p packer
@@ -25,6 +28,14 @@ echo "cargo test: $rust_passed passed"
 
 echo "== release-only tests (the one-hour identification run is too slow in a debug build)"
 cargo test --release --quiet -p semiactive --test identification 2>&1 | tee target/cargo-test-release.log | grep -E '^test result'
+
+if grep -h '^SKIPPED' target/cargo-test.log target/cargo-test-release.log; then
+    if [ "${CI:-}" = true ]; then
+        echo "FAIL: the tests above skipped; in CI every test must run" >&2
+        exit 1
+    fi
+    echo "note: the tests above skipped (each line says what is missing and how to get it)"
+fi
 
 echo "== call-sequence fuzzing and a closed loop under valgrind memcheck (fixed seed)"
 bash scripts/fuzz.sh --ci

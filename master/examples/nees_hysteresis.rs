@@ -16,22 +16,19 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use semiactive::damper::fit::{fit_lugre, force_error, simulate, DamperRecord};
 use semiactive::damper::{BoucWenParams, Damper};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// The plotted window [s].
 const WINDOW: (f64, f64) = (16.0, 16.5);
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_path_buf();
+    let repo = project_data::repo_root();
     let dir = args
         .first()
         .map(PathBuf::from)
-        .or_else(|| std::env::var_os("NEES_MR_DAMPER_DIR").map(PathBuf::from))
-        .unwrap_or_else(|| repo.parent().unwrap().join("shared/data/nees-mr-damper"));
+        .or_else(|| project_data::nees_dir(&repo))
+        .ok_or(project_data::NEES_HOW)?;
     let out = args
         .get(1)
         .map(PathBuf::from)

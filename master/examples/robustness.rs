@@ -91,7 +91,7 @@ fn main() {
 
     let (m0, k0) = design_defaults().expect("controller defaults");
     let mut motions = vec![("random 0-20 Hz, 2 m/s2 RMS, 60 s".to_string(), random)];
-    match master::motion::el_centro_path(&repo()) {
+    match project_data::el_centro_path(&repo()) {
         Some(path) => {
             let text = std::fs::read_to_string(&path).expect("El Centro record");
             let g = GroundMotion::from_at2("El Centro 1940 N-S", &text).expect("AT2");

@@ -467,7 +467,7 @@ fn tune(
             )
         })
         .collect();
-    if let Some(p) = motion::el_centro_path(&repo()) {
+    if let Some(p) = project_data::el_centro_path(&repo()) {
         let g = semiactive::excitation::GroundMotion::from_at2(
             "El Centro",
             &std::fs::read_to_string(p).map_err(|e| e.to_string())?,

@@ -163,6 +163,8 @@ pub fn build_libraries(profile: &str) -> Result<PathBuf, String> {
         .current_dir(&root)
         .args([
             "build",
+            // errors and warnings still show; the "Compiling"/"Finished" lines do not
+            "--quiet",
             "--profile",
             profile,
             "--lib",

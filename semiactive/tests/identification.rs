@@ -515,15 +515,14 @@ fn long_run_one_hour_with_noise_stays_bounded() {
 // ---------------------------------------------------------------------------------------------
 // Measured data: NEES prototype damper (Spencer et al. 1997), white-noise test.
 
+/// The NEES record's folder; a failure in CI and a skip elsewhere when it is missing.
 fn nees_dir() -> Option<PathBuf> {
-    if let Ok(d) = std::env::var("NEES_MR_DAMPER_DIR") {
-        return Some(PathBuf::from(d));
-    }
-    // semiactive/ -> repo root -> its parent/shared/data/nees-mr-damper
-    let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()?
-        .to_path_buf();
-    Some(repo.parent()?.join("shared/data/nees-mr-damper"))
+    let repo = project_data::repo_root();
+    project_data::require(
+        project_data::nees_dir(&repo),
+        "the NEES MR-damper record",
+        project_data::NEES_HOW,
+    )
 }
 
 struct Record {
@@ -619,12 +618,7 @@ fn nees_nrmse(r: &Record, cfg: IdentifierConfig, eta: f64) -> (f64, LuGreParams)
 
 #[test]
 fn nees_measured_damper_force_is_tracked() {
-    let Some(dir) = nees_dir().filter(|d| d.is_dir()) else {
-        println!(
-            "SKIPPED: NEES data folder not found ({:?}); set NEES_MR_DAMPER_DIR to the folder \
-             holding ranran_50_converted.csv",
-            nees_dir()
-        );
+    let Some(dir) = nees_dir() else {
         return;
     };
     let path = dir.join("ranran_50_converted.csv");

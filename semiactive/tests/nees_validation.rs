@@ -15,22 +15,21 @@
 //!   comparison, by the command voltage through Spencer's 190 1/s lag (LuGre has no voltage
 //!   dynamics of its own).
 //!
-//! The folder is found at `<repo>/../shared/data/nees-mr-damper` or `$NEES_MR_DAMPER_DIR`; the
-//! test prints SKIPPED and passes when it is absent.
+//! The folder is found at `<repo>/../shared/data/nees-mr-damper` or `$NEES_MR_DAMPER_DIR`
+//! (`project_data::nees_dir`); without it the test fails in CI and prints SKIPPED elsewhere.
 
 use semiactive::damper::fit::{fit_lugre, force_error, simulate, DamperRecord, ForceError};
 use semiactive::damper::{BoucWenParams, Damper};
 use std::path::PathBuf;
 
+/// The NEES record's folder; a failure in CI and a skip elsewhere when it is missing.
 fn nees_dir() -> Option<PathBuf> {
-    if let Ok(d) = std::env::var("NEES_MR_DAMPER_DIR") {
-        return Some(PathBuf::from(d));
-    }
-    // semiactive/ -> repo root -> its parent/shared/data/nees-mr-damper
-    let repo = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()?
-        .to_path_buf();
-    Some(repo.parent()?.join("shared/data/nees-mr-damper"))
+    let repo = project_data::repo_root();
+    project_data::require(
+        project_data::nees_dir(&repo),
+        "the NEES MR-damper record",
+        project_data::NEES_HOW,
+    )
 }
 
 /// Integrator tolerances for the record runs (the record's own noise is far above this).
@@ -60,12 +59,7 @@ fn show(label: &str, e: &ForceError) {
 
 #[test]
 fn nees_record_spencer_and_fitted_lugre_match_the_measured_force() {
-    let Some(dir) = nees_dir().filter(|d| d.is_dir()) else {
-        println!(
-            "SKIPPED: NEES data folder not found ({:?}); set NEES_MR_DAMPER_DIR to the folder \
-             holding ranran_50_converted.csv",
-            nees_dir()
-        );
+    let Some(dir) = nees_dir() else {
         return;
     };
     let path = dir.join("ranran_50_converted.csv");

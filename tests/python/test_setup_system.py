@@ -1,0 +1,123 @@
+"""scripts/setup-system.sh against fake directory layouts: it must install libclang-dev exactly
+when no file that bindgen (clang-sys, runtime loading) would load is present.
+
+The script searches $SETUP_SYSTEM_ROOT/usr/lib*... instead of the real /usr/lib*; a fake
+`llvm-config`, `id` and `apt-get` on PATH keep the real machine out of it: llvm-config points into
+the fake root, id says root, and apt-get only records what it was asked to install.
+"""
+import os
+import subprocess
+import tempfile
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[2]
+SCRIPT = REPO / "scripts" / "setup-system.sh"
+
+ELF64 = b"\x7fELF\x02\x01\x01" + bytes(57)
+ELF32 = b"\x7fELF\x01\x01\x01" + bytes(57)
+
+
+def make_layout(root: Path, files: dict[str, bytes]):
+    for rel, content in files.items():
+        p = root / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_bytes(content)
+
+
+def run(tmp_path: Path, files: dict[str, bytes], *args, env_extra=None):
+    """Run the script (with `args`) against a fresh fake root holding `files`; return the
+    completed process and the `apt-get install ...` lines it asked for."""
+    here = Path(tempfile.mkdtemp(dir=tmp_path))
+    root = here / "root"
+    root.mkdir()
+    make_layout(root, files)
+    fakebin = here / "bin"
+    fakebin.mkdir()
+    apt_log = here / "apt-get.log"
+    scripts = {
+        "llvm-config": f'#!/bin/sh\necho "{root}/usr/lib/llvm-14"\n',
+        "id": "#!/bin/sh\necho 0\n",
+        "apt-get": f'#!/bin/sh\necho "$*" >> "{apt_log}"\n',
+    }
+    for name, text in scripts.items():
+        (fakebin / name).write_text(text)
+        (fakebin / name).chmod(0o755)
+    env = {k: v for k, v in os.environ.items()
+           if k not in ("LIBCLANG_PATH", "LD_LIBRARY_PATH", "LIBRARY_PATH")}
+    env["PATH"] = f"{fakebin}:{env['PATH']}"
+    env["SETUP_SYSTEM_ROOT"] = str(root)
+    env.update(env_extra or {})
+    r = subprocess.run(["bash", str(SCRIPT), *args], env=env, capture_output=True, text=True,
+                       timeout=60)
+    installs = apt_log.read_text().splitlines() if apt_log.exists() else []
+    return r, [line for line in installs if line.startswith("install")]
+
+
+CPP_ONLY = {
+    # what the machine image ships: the C++ library (a dependency of llvm-14-dev), not libclang
+    "usr/lib/llvm-14/lib/libclang-cpp.so.14": ELF64,
+    "usr/lib/x86_64-linux-gnu/libclang-cpp.so.14": ELF64,
+    "usr/lib/llvm-14/lib/libclang-cpp.so": ELF64,
+}
+
+
+def libclang_line(out: str) -> str:
+    return next(line for line in out.splitlines() if "libclang-dev" in line)
+
+
+def test_only_libclang_cpp_present_means_libclang_dev_is_installed(tmp_path):
+    r, installs = run(tmp_path, CPP_ONLY, "run")
+    # the fake apt-get installs nothing, so the check after it must fail and say so
+    assert r.returncode == 1, r.stderr
+    assert "installing libclang-dev" in r.stderr, r.stderr
+    assert "libclang-dev was installed but its check still fails" in r.stderr, r.stderr
+    assert len(installs) == 1 and "libclang-dev" in installs[0].split(), installs
+
+
+def test_check_mode_reports_libclang_missing_next_to_libclang_cpp(tmp_path):
+    r, installs = run(tmp_path, CPP_ONLY, "--check", "run")
+    assert r.returncode == 1
+    assert libclang_line(r.stdout).startswith("missing: libclang-dev"), r.stdout
+    assert installs == []
+
+
+def test_versioned_libclang_14_so_is_accepted_and_nothing_is_installed(tmp_path):
+    files = dict(CPP_ONLY)
+    files["usr/lib/llvm-14/lib/libclang-14.so"] = ELF64
+    r, installs = run(tmp_path, files, "run")
+    assert r.returncode == 0, r.stderr
+    assert installs == [], installs
+    r, _ = run(tmp_path, files, "--check", "run")
+    assert libclang_line(r.stdout).endswith("/usr/lib/llvm-14/lib/libclang-14.so)"), r.stdout
+
+
+def test_suffix_versioned_libclang_in_a_multiarch_folder_is_accepted(tmp_path):
+    # Debian's libclang1-14 alone: /usr/lib/x86_64-linux-gnu/libclang-14.so.1 (found by the
+    # /usr/lib*/* pattern; bindgen loads it at run time)
+    r, installs = run(tmp_path, {"usr/lib/x86_64-linux-gnu/libclang-14.so.1": ELF64}, "--check", "run")
+    assert r.returncode == 0, r.stdout
+    assert libclang_line(r.stdout).startswith("present: libclang-dev"), r.stdout
+
+
+def test_a_32_bit_libclang_is_not_accepted(tmp_path):
+    r, _ = run(tmp_path, {"usr/lib/llvm-14/lib/libclang.so": ELF32}, "--check", "run")
+    assert libclang_line(r.stdout).startswith("missing: libclang-dev"), r.stdout
+
+
+def test_libclang_path_is_the_only_place_searched_when_set(tmp_path):
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    files = {"usr/lib/llvm-14/lib/libclang.so": ELF64}
+    r, _ = run(tmp_path, files, "--check", "run", env_extra={"LIBCLANG_PATH": str(elsewhere)})
+    assert libclang_line(r.stdout).startswith("missing: libclang-dev"), r.stdout
+    (elsewhere / "libclang.so.1").write_bytes(ELF64)
+    r2, _ = run(tmp_path, files, "--check", "run", env_extra={"LIBCLANG_PATH": str(elsewhere)})
+    assert libclang_line(r2.stdout) == f"present: libclang-dev ({elsewhere}/libclang.so.1)", r2.stdout
+
+
+def test_the_tests_also_need_valgrind_and_the_main_job_does_not(tmp_path):
+    r, _ = run(tmp_path, CPP_ONLY, "--check", "test")
+    names = [line.split()[1] for line in r.stdout.splitlines()]
+    assert names == ["libclang-dev", "python3-venv", "valgrind"], r.stdout
+    r, _ = run(tmp_path, CPP_ONLY, "--check", "run")
+    assert "valgrind" not in r.stdout
