@@ -6,6 +6,7 @@
 //! internal state (W1 filter, identifier, observers, last command) to t_k + h with the inputs
 //! held. Neither allocates.
 
+use crate::choice::{Choice, Selector};
 use crate::hinf::{
     BilinearHinfLaw, HinfDesign, HinfError, HinfWeights, LqrDesign, LqrLaw, LqrWeights,
     WeightFilter,
@@ -16,31 +17,43 @@ use crate::params::InvalidParameter;
 use crate::structure::ShearBuilding;
 use std::fmt;
 
-/// Which force law; the discriminants are the controller FMU's `forceLaw` values.
+/// Which force law (the controller FMU's `forceLaw`, see [`ForceLaw::ITEMS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum ForceLaw {
     /// f_d = 0.
-    None = 0,
+    None,
     /// Eq. (27) with (29)-(30): the paper.
     #[default]
-    BilinearHinf = 1,
+    BilinearHinf,
     /// f_d = -K x_p (the linear law the paper argues against).
-    Lqr = 2,
+    Lqr,
 }
 
-impl ForceLaw {
-    pub fn from_index(i: i64) -> Result<Self, InvalidParameter> {
-        match i {
-            0 => Ok(ForceLaw::None),
-            1 => Ok(ForceLaw::BilinearHinf),
-            2 => Ok(ForceLaw::Lqr),
-            _ => Err(InvalidParameter {
-                name: "forceLaw".into(),
-                value: i as f64,
-                allowed: "{0, 1, 2} (none, bilinear H-infinity, LQR)".into(),
-            }),
-        }
-    }
+impl Selector for ForceLaw {
+    const VARIABLE: &'static str = "forceLaw";
+    const ITEMS: &'static [Choice<Self>] = &[
+        Choice {
+            value: ForceLaw::None,
+            index: 0,
+            name: "none",
+            label: "none",
+            description: "f_d = 0",
+        },
+        Choice {
+            value: ForceLaw::BilinearHinf,
+            index: 1,
+            name: "bilinearHinf",
+            label: "bilinear H-infinity",
+            description: "Bilinear H-infinity law, paper eq. (27) with weights (29)-(30)",
+        },
+        Choice {
+            value: ForceLaw::Lqr,
+            index: 2,
+            name: "lqr",
+            label: "LQR",
+            description: "LQR state feedback f_d = -K x (the linear law)",
+        },
+    ];
 }
 
 #[derive(Clone, Debug, PartialEq)]

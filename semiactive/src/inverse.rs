@@ -23,41 +23,59 @@
 //! the sampled-data form of SPEC 4: [`VoltageController::command`] gives v at a sample from the
 //! state and that sample's inputs, [`VoltageController::update`] then advances the states.
 
+use crate::choice::{Choice, Selector};
 use crate::damper::LuGreParams;
 use crate::identification::{Identifier, IdentifierConfig, NUM_PARAMS, STATE_LEN};
 use crate::params::{positive, within, InvalidParameter};
 
-/// Which voltage law; the discriminants are the controller FMU's `voltageLaw` values.
+/// Which voltage law (the controller FMU's `voltageLaw`, see [`VoltageLaw::ITEMS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum VoltageLaw {
     /// v = vConst.
-    Constant = 0,
+    Constant,
     /// Eq. (31) with the adapted estimates (the paper).
     #[default]
-    AdaptiveInverse = 1,
+    AdaptiveInverse,
     /// Eq. (31) with the initial estimates, observer with frozen parameters.
-    FixedInverse = 2,
+    FixedInverse,
     /// Dyke et al. (1996).
-    ClippedOnOff = 3,
+    ClippedOnOff,
 }
 
-impl VoltageLaw {
-    /// From the FMU parameter `voltageLaw` (0 constant, 1 adaptive inverse, 2 fixed inverse,
-    /// 3 clipped on-off).
-    pub fn from_index(i: i64) -> Result<Self, InvalidParameter> {
-        match i {
-            0 => Ok(VoltageLaw::Constant),
-            1 => Ok(VoltageLaw::AdaptiveInverse),
-            2 => Ok(VoltageLaw::FixedInverse),
-            3 => Ok(VoltageLaw::ClippedOnOff),
-            _ => Err(InvalidParameter {
-                name: "voltageLaw".into(),
-                value: i as f64,
-                allowed: "{0, 1, 2, 3} (constant, adaptive inverse, fixed inverse, clipped on-off)"
-                    .into(),
-            }),
-        }
-    }
+impl Selector for VoltageLaw {
+    const VARIABLE: &'static str = "voltageLaw";
+    const ITEMS: &'static [Choice<Self>] = &[
+        Choice {
+            value: VoltageLaw::Constant,
+            index: 0,
+            name: "constant",
+            label: "constant",
+            description: "v = vConst (passive-off with 0, passive-on with vMax)",
+        },
+        Choice {
+            value: VoltageLaw::AdaptiveInverse,
+            index: 1,
+            name: "adaptiveInverse",
+            label: "adaptive inverse",
+            description:
+                "Adaptive inverse, paper eq. (31) with on-line identified LuGre parameters",
+        },
+        Choice {
+            value: VoltageLaw::FixedInverse,
+            index: 2,
+            name: "fixedInverse",
+            label: "fixed inverse",
+            description: "Eq. (31) with the initial parameters, no adaptation",
+        },
+        Choice {
+            value: VoltageLaw::ClippedOnOff,
+            index: 3,
+            name: "clippedOnOff",
+            label: "clipped on-off",
+            description:
+                "Clipped on-off (Dyke et al. 1996): vMax if (f_d - f_meas) f_meas > 0, else 0",
+        },
+    ];
 }
 
 /// Default delta of eq. (31) [N/V]: about 1 % of rho1 in sliding for the Table I damper
@@ -269,8 +287,12 @@ mod tests {
             .unwrap_err();
         assert_eq!(e.name, "vConst");
         assert!(e.allowed.contains("1.25"), "{e}");
-        assert_eq!(VoltageLaw::from_index(4).unwrap_err().name, "voltageLaw");
-        assert_eq!(VoltageLaw::from_index(2).unwrap(), VoltageLaw::FixedInverse);
+        let e = VoltageLaw::parse(4).unwrap_err();
+        assert!(
+            e.contains("\"voltageLaw\" = 4") && e.contains("3 clipped on-off"),
+            "{e}"
+        );
+        assert_eq!(VoltageLaw::parse(2).unwrap(), VoltageLaw::FixedInverse);
     }
 
     #[test]

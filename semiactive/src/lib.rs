@@ -4,6 +4,7 @@
 //! corrections of the project's SPEC.md. Plain Rust: no FFI, usable as a library.
 //!
 //! Modules follow the paper's sections:
+//! - [`choice`]: the one table of each selector enum (damper model, force law, voltage law)
 //! - [`structure`]: the N-story base-isolated shear building (section II, eq. 1)
 //! - [`damper`]: modified LuGre (section III.A, eqs. 5-8) and Spencer's Bouc-Wen model
 //! - [`plant`]: building + damper as one ODE, integrated by [`integrator`]
@@ -14,6 +15,7 @@
 //! - [`inverse`]: adaptive/fixed inverse, clipped on-off and constant voltage laws (IV.B)
 //! - [`controller`]: force law + voltage law as one sampled-data controller (Fig. 2)
 
+pub mod choice;
 pub mod controller;
 pub mod damper;
 pub mod excitation;

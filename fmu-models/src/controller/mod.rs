@@ -10,6 +10,7 @@ pub mod docs;
 pub mod variables;
 
 use fmi2_export::{Logger, Model, ModelInfo, StepOutcome};
+use semiactive::choice::Selector;
 use semiactive::controller::{
     ControllerConfig, ControllerInputs, ControllerOutputs, ForceLaw, MrDamperController,
 };
@@ -74,7 +75,7 @@ impl MrDamperControllerFmu {
         identifier.l = get(l.l);
         let config = ControllerConfig {
             design_model,
-            force_law: ForceLaw::from_index(get(l.force_law) as i64).map_err(|e| e.to_string())?,
+            force_law: ForceLaw::parse(get(l.force_law) as i64)?,
             hinf: HinfWeights {
                 rho: get(l.rho),
                 m0: get(l.m0),
@@ -90,8 +91,7 @@ impl MrDamperControllerFmu {
                 r_force: get(l.r_force),
             },
             voltage: VoltageLawConfig {
-                law: VoltageLaw::from_index(get(l.voltage_law) as i64)
-                    .map_err(|e| e.to_string())?,
+                law: VoltageLaw::parse(get(l.voltage_law) as i64)?,
                 v_max: get(l.v_max),
                 delta: get(l.delta),
                 v_const: get(l.v_const),

@@ -10,9 +10,47 @@ pub mod lugre;
 pub use bouc_wen::BoucWenParams;
 pub use lugre::LuGreParams;
 
+use crate::choice::{Choice, Selector};
 use crate::params::InvalidParameter;
 
 pub const MAX_DAMPER_STATES: usize = 3;
+
+/// Which damper model (the FMU variable `damperModel`, see [`DamperModel::ITEMS`]); the
+/// parameters come with [`Damper`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum DamperModel {
+    None,
+    #[default]
+    LuGre,
+    BoucWen,
+}
+
+impl Selector for DamperModel {
+    const VARIABLE: &'static str = "damperModel";
+    const ITEMS: &'static [Choice<Self>] = &[
+        Choice {
+            value: DamperModel::None,
+            index: 0,
+            name: "none",
+            label: "none",
+            description: "No damper (f = 0)",
+        },
+        Choice {
+            value: DamperModel::LuGre,
+            index: 1,
+            name: "lugre",
+            label: "modified LuGre",
+            description: "Modified LuGre model (paper eqs. 5-6)",
+        },
+        Choice {
+            value: DamperModel::BoucWen,
+            index: 2,
+            name: "boucWen",
+            label: "Spencer Bouc-Wen",
+            description: "Spencer et al. (1997) phenomenological Bouc-Wen model",
+        },
+    ];
+}
 
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Damper {
@@ -25,6 +63,14 @@ pub enum Damper {
 }
 
 impl Damper {
+    pub fn model(&self) -> DamperModel {
+        match self {
+            Damper::None => DamperModel::None,
+            Damper::LuGre(_) => DamperModel::LuGre,
+            Damper::BoucWen(_) => DamperModel::BoucWen,
+        }
+    }
+
     pub fn state_len(&self) -> usize {
         match self {
             Damper::None => 0,

@@ -1,0 +1,135 @@
+//! One table per selector enum (damper model, force law, voltage law): its integer values,
+//! names, labels and descriptions, from which `from_index`, the FMU's EnumerationType, the
+//! variable descriptions and the error messages are all built. Nothing decides behaviour from
+//! the text of a message.
+
+/// One item of a selector enum.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Choice<T: 'static> {
+    pub value: T,
+    /// The integer the FMU variable takes.
+    pub index: i32,
+    /// The EnumerationType item name (`bilinearHinf`).
+    pub name: &'static str,
+    /// Short words for the variable description and error messages (`bilinear H-infinity`).
+    pub label: &'static str,
+    /// The EnumerationType item description.
+    pub description: &'static str,
+}
+
+/// `"0 none, 1 bilinear H-infinity, 2 LQR"`: the items' indices and labels, in table order.
+pub fn allowed_text<T>(items: &[Choice<T>]) -> String {
+    let parts: Vec<String> = items
+        .iter()
+        .map(|c| format!("{} {}", c.index, c.label))
+        .collect();
+    parts.join(", ")
+}
+
+/// The error message for a value of `variable` that is not among `items`.
+pub fn not_allowed<T>(variable: &str, index: i64, items: &[Choice<T>]) -> String {
+    format!(
+        "parameter \"{variable}\" = {index} is not one of its allowed values ({})",
+        allowed_text(items)
+    )
+}
+
+/// An enum whose values an FMU variable selects. Implementors give the table; the rest follows.
+pub trait Selector: Copy + PartialEq + 'static {
+    /// The FMU variable that selects it (`forceLaw`).
+    const VARIABLE: &'static str;
+    const ITEMS: &'static [Choice<Self>];
+
+    fn choice(self) -> &'static Choice<Self> {
+        Self::ITEMS
+            .iter()
+            .find(|c| c.value == self)
+            .expect("every variant is in its ITEMS table")
+    }
+
+    fn from_index(index: i32) -> Option<Self> {
+        Self::ITEMS
+            .iter()
+            .find(|c| c.index == index)
+            .map(|c| c.value)
+    }
+
+    fn index(self) -> i32 {
+        self.choice().index
+    }
+
+    fn name(self) -> &'static str {
+        self.choice().name
+    }
+
+    fn label(self) -> &'static str {
+        self.choice().label
+    }
+
+    /// `"0 none, 1 bilinear H-infinity, 2 LQR"`.
+    fn allowed() -> String {
+        allowed_text(Self::ITEMS)
+    }
+
+    /// The message for a value that selects nothing: names the variable, the value and the items.
+    fn parse_error(index: i64) -> String {
+        not_allowed(Self::VARIABLE, index, Self::ITEMS)
+    }
+
+    /// The item a variable's value selects, or [`parse_error`](Self::parse_error).
+    fn parse(index: i64) -> Result<Self, String> {
+        i32::try_from(index)
+            .ok()
+            .and_then(Self::from_index)
+            .ok_or_else(|| Self::parse_error(index))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::controller::ForceLaw;
+    use crate::damper::DamperModel;
+    use crate::inverse::VoltageLaw;
+
+    fn table_is_one_to_one<T: Selector + std::fmt::Debug>() {
+        for (i, c) in T::ITEMS.iter().enumerate() {
+            assert_eq!(T::from_index(c.index), Some(c.value), "{}", T::VARIABLE);
+            assert_eq!(c.value.index(), c.index);
+            assert!(
+                T::ITEMS[i + 1..]
+                    .iter()
+                    .all(|d| d.index != c.index && d.value != c.value && d.name != c.name),
+                "{} item {:?} listed twice",
+                T::VARIABLE,
+                c.value
+            );
+        }
+    }
+
+    #[test]
+    fn each_table_maps_indices_and_variants_one_to_one() {
+        table_is_one_to_one::<ForceLaw>();
+        table_is_one_to_one::<VoltageLaw>();
+        table_is_one_to_one::<DamperModel>();
+    }
+
+    #[test]
+    fn messages_are_built_from_the_table() {
+        assert_eq!(ForceLaw::allowed(), "0 none, 1 bilinear H-infinity, 2 LQR");
+        assert_eq!(
+            DamperModel::allowed(),
+            "0 none, 1 modified LuGre, 2 Spencer Bouc-Wen"
+        );
+        assert_eq!(
+            VoltageLaw::allowed(),
+            "0 constant, 1 adaptive inverse, 2 fixed inverse, 3 clipped on-off"
+        );
+        assert_eq!(ForceLaw::parse(2), Ok(ForceLaw::Lqr));
+        let e = ForceLaw::parse(3).unwrap_err();
+        assert!(e.contains("\"forceLaw\" = 3") && e.contains("2 LQR"), "{e}");
+        // Values that do not fit an i32 select nothing (no wrap-around onto a valid index).
+        assert!(DamperModel::parse((1i64 << 32) + 1).is_err());
+        assert!(VoltageLaw::from_index(-1).is_none());
+    }
+}
