@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Reliability checks through the FMI 2.0 C interface, under valgrind memcheck (the stand-in for
 # AddressSanitizer, which needs a nightly Rust toolchain):
-#   1. the call-sequence fuzzer (tests/fuzz-fmi, a dlopen of the packed .so files) over the plant
-#      and controller FMUs: random FMI 2.0 calls with random and illegal arguments in every
+#   1. the call-sequence fuzzer (tests/fuzz-fmi, a dlopen of the packed .so files) over the plant,
+#      controller and damper FMUs: random FMI 2.0 calls with random and illegal arguments in every
 #      state, each outcome checked against the standard (status and logged message);
 #   2. a closed-loop run of the master through the `fmi` crate (`cosim run`, 10 s at 1 kHz).
 # Both run under `valgrind --error-exitcode=99 --leak-check=full`: an invalid read or write, a

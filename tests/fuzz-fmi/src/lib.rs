@@ -1730,5 +1730,5 @@ pub fn default_fmu_dir() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu")
 }
 
-/// The FMUs fuzzed by default: the plant and the controller.
-pub const DEFAULT_FMUS: &[&str] = &["IsolatedStructure", "MRDamperController"];
+/// The FMUs fuzzed by default: the plant, the controller and the damper alone.
+pub const DEFAULT_FMUS: &[&str] = &["IsolatedStructure", "MRDamperController", "MRDamper"];
