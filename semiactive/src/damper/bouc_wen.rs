@@ -28,6 +28,33 @@ pub struct BoucWenParams {
     pub eta: f64,
 }
 
+/// The internal state of the Bouc-Wen model.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BoucWenState {
+    /// Internal displacement y [m].
+    pub y: f64,
+    /// Evolutionary variable z [m].
+    pub z: f64,
+    /// Filtered voltage u [V].
+    pub u: f64,
+}
+
+impl BoucWenState {
+    /// From the flat state [y, z, u] the integrators hold.
+    #[inline]
+    pub fn from_slice(s: &[f64]) -> Self {
+        BoucWenState {
+            y: s[0],
+            z: s[1],
+            u: s[2],
+        }
+    }
+
+    pub fn to_array(self) -> [f64; 3] {
+        [self.y, self.z, self.u]
+    }
+}
+
 /// Force and state rates of the Bouc-Wen model at one instant.
 pub struct BoucWenRates {
     pub force: f64,
@@ -82,7 +109,8 @@ impl BoucWenParams {
     }
 
     #[inline]
-    pub fn rates(&self, x: f64, xd: f64, [y, z, u]: [f64; 3], v: f64) -> BoucWenRates {
+    pub fn rates(&self, x: f64, xd: f64, state: BoucWenState, v: f64) -> BoucWenRates {
+        let BoucWenState { y, z, u } = state;
         let alpha = self.alpha_a + self.alpha_b * u;
         let c1 = self.c1a + self.c1b * u;
         let c0 = self.c0a + self.c0b * u;

@@ -3,18 +3,15 @@
 //! - [`DamperRecord`]: piston displacement, velocity, voltage and force samples in SI units
 //!   ([`DamperRecord::parse_nees_csv`] reads the NEES prototype-damper record of
 //!   `data/nees-mr-damper/`).
-//! - [`simulate`]: the force of any [`Damper`] driven by a record, with the timing of the
-//!   `MRDamper` FMU: the inputs of sample k are held over [t_k, t_k+1] (the piston moves with the
-//!   held velocity from the sampled displacement), and the force at t_k is
-//!   F(s(t_k), x_k, x'_k, v_k), the state there with the inputs of that instant.
+//! - [`simulate`]: the force of any [`Damper`] driven by a record through [`DrivenDamper`],
+//!   with the timing of the `MRDamper` FMU.
 //! - [`fit_lugre`]: least-squares LuGre parameters for a record. The model is linear in
 //!   (s0a, s0b, s1, s2a, s2b) once z(t) is known, and z(t) depends on a0 = s0a/Fc alone
 //!   (eq. 6), so the fit is separable: an outer one-dimensional search over ln a0 (a log-spaced
 //!   grid, then golden-section refinement) with the linear parameters, and optionally a constant
 //!   force offset, solved exactly by linear least squares for each a0. Fc = s0a / a0.
 
-use super::{Damper, LuGreParams};
-use crate::integrator::Dopri5;
+use super::{Damper, DrivenConfig, DrivenDamper, LuGreParams};
 use nalgebra::{DMatrix, DVector};
 
 /// A measured (or generated) damper record, SI units, uniformly or non-uniformly sampled.
@@ -80,19 +77,6 @@ impl DamperRecord {
         }
     }
 
-    /// Every `k`-th sample (the record's velocity and force are smooth at 3 kHz).
-    pub fn decimate(&self, k: usize) -> DamperRecord {
-        let k = k.max(1);
-        let pick = |v: &[f64]| v.iter().step_by(k).copied().collect();
-        DamperRecord {
-            t: pick(&self.t),
-            x: pick(&self.x),
-            xd: pick(&self.xd),
-            v: pick(&self.v),
-            f: pick(&self.f),
-        }
-    }
-
     /// The voltage passed through the first-order lag u' = eta (v - u), u(t_0) = v(t_0), with v
     /// held between samples (exact for the held input).
     pub fn lagged_voltage(&self, eta: f64) -> Vec<f64> {
@@ -119,8 +103,8 @@ impl DamperRecord {
 }
 
 /// The force of `damper` driven by `rec` (voltage clipped to [0, v_max]), with the FMU's timing
-/// (see the module doc). The initial state: LuGre z = 0; Bouc-Wen y = x(t_0), z = 0,
-/// u = v(t_0). Returns one force per sample, or the integrator's error.
+/// (see the module doc and [`DrivenDamper`]). Returns one force per sample, or the integrator's
+/// error.
 pub fn simulate(
     damper: &Damper,
     rec: &DamperRecord,
@@ -128,28 +112,19 @@ pub fn simulate(
     rel_tol: f64,
     abs_tol: f64,
 ) -> Result<Vec<f64>, String> {
-    let m = damper.state_len();
-    let clip = |v: f64| v.clamp(0.0, v_max);
-    // State [x, damper states]; x' = held velocity.
-    let mut scale = vec![1e-2];
-    scale.extend_from_slice(&damper.state_scales()[..m]);
-    let mut solver = Dopri5::new(scale, rel_tol, abs_tol);
-    let mut s = vec![0.0; 1 + m];
-    if let Damper::BoucWen(_) = damper {
-        s[1] = rec.x[0];
-        s[3] = clip(rec.v[0]);
-    }
-    let mut ds = [0.0; 4];
+    let config = DrivenConfig {
+        damper: *damper,
+        v_max,
+        rel_tol,
+        abs_tol,
+    };
+    let mut driven = DrivenDamper::new(config, rec.x[0], rec.v[0]);
     let mut out = Vec::with_capacity(rec.len());
     for i in 0..rec.len() {
-        let (xd, v) = (rec.xd[i], clip(rec.v[i]));
-        s[0] = rec.x[i];
-        out.push(damper.evaluate(s[0], xd, &s[1..], v, &mut ds));
-        solver
-            .integrate(&mut s, rec.dt(i), &mut |y, dy| {
-                dy[0] = xd;
-                damper.evaluate(y[0], xd, &y[1..], v, &mut dy[1..]);
-            })
+        let (x, xd, v) = (rec.x[i], rec.xd[i], rec.v[i]);
+        out.push(driven.force(x, xd, v));
+        driven
+            .step(x, xd, v, rec.dt(i))
             .map_err(|e| format!("at t = {}: {e}", rec.t[i]))?;
     }
     Ok(out)

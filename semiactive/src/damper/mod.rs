@@ -4,10 +4,12 @@
 //! [`MAX_DAMPER_STATES`] internal states; the voltage it sees is already clipped to [0, vMax].
 
 pub mod bouc_wen;
+pub mod driven;
 pub mod fit;
 pub mod lugre;
 
-pub use bouc_wen::BoucWenParams;
+pub use bouc_wen::{BoucWenParams, BoucWenState};
+pub use driven::{DrivenConfig, DrivenDamper};
 pub use lugre::LuGreParams;
 
 use crate::choice::{Choice, Selector};
@@ -52,6 +54,36 @@ impl Selector for DamperModel {
     ];
 }
 
+/// The internal state of a damper model, named. Flat, as the integrators hold it, it is
+/// LuGre [z] and Bouc-Wen [y, z, u] ([`Damper::read_state`], [`DamperState::write`]).
+/// (`[y, z, u]` is spelled out once, in [`BoucWenState::from_slice`].)
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DamperState {
+    None,
+    LuGre { z: f64 },
+    BoucWen(BoucWenState),
+}
+
+impl DamperState {
+    /// Into the first `state_len()` entries of `s`.
+    pub fn write(&self, s: &mut [f64]) {
+        match *self {
+            DamperState::None => {}
+            DamperState::LuGre { z } => s[0] = z,
+            DamperState::BoucWen(b) => s[..3].copy_from_slice(&b.to_array()),
+        }
+    }
+
+    /// The internal variable reported as the output `z` (LuGre z, Bouc-Wen z; 0 for none).
+    pub fn z(&self) -> f64 {
+        match self {
+            DamperState::None => 0.0,
+            DamperState::LuGre { z } => *z,
+            DamperState::BoucWen(s) => s.z,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Damper {
     /// No damper: f = 0.
@@ -79,6 +111,31 @@ impl Damper {
         }
     }
 
+    /// The state the damper starts from with the piston at `x0` [m] and the (clipped) voltage
+    /// `v0` [V]: LuGre z = 0; Bouc-Wen y = x0 (spring k0 relaxed), z = 0, u = v0 (the voltage
+    /// filter in steady state).
+    pub fn initial_state(&self, x0: f64, v0: f64) -> DamperState {
+        match self {
+            Damper::None => DamperState::None,
+            Damper::LuGre(_) => DamperState::LuGre { z: 0.0 },
+            Damper::BoucWen(_) => DamperState::BoucWen(BoucWenState {
+                y: x0,
+                z: 0.0,
+                u: v0,
+            }),
+        }
+    }
+
+    /// The named state from the first `state_len()` entries of `s`.
+    #[inline]
+    pub fn read_state(&self, s: &[f64]) -> DamperState {
+        match self {
+            Damper::None => DamperState::None,
+            Damper::LuGre(_) => DamperState::LuGre { z: s[0] },
+            Damper::BoucWen(_) => DamperState::BoucWen(BoucWenState::from_slice(s)),
+        }
+    }
+
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         match self {
             Damper::None => Ok(()),
@@ -99,7 +156,7 @@ impl Damper {
                 p.force_with_rate(s[0], zd, xd, v)
             }
             Damper::BoucWen(p) => {
-                let r = p.rates(x, xd, [s[0], s[1], s[2]], v);
+                let r = p.rates(x, xd, BoucWenState::from_slice(s), v);
                 ds[..3].copy_from_slice(&r.state_rates);
                 r.force
             }
@@ -108,11 +165,7 @@ impl Damper {
 
     /// The internal variable reported as the output `z` (LuGre z, Bouc-Wen z; 0 for none).
     pub fn internal_variable(&self, s: &[f64]) -> f64 {
-        match self {
-            Damper::None => 0.0,
-            Damper::LuGre(_) => s[0],
-            Damper::BoucWen(_) => s[1],
-        }
+        self.read_state(s).z()
     }
 
     /// A typical magnitude of each internal state, for the integrator's error scaling.
