@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{c6bcfb4b-01eb-4ada-5075-a990d1b53ae9}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{a8d6b496-f2a5-e3ed-4c9a-baf48b104d8f}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -13,8 +13,12 @@
     <Unit name="N/V"><BaseUnit m="-1" s="1" A="1"/></Unit>
     <Unit name="N/(m.V)"><BaseUnit m="-2" s="1" A="1"/></Unit>
     <Unit name="N.s/(m.V)"><BaseUnit m="-2" s="2" A="1"/></Unit>
+    <Unit name="1/m2"><BaseUnit m="-2"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="s4/m2"><BaseUnit m="-2" s="4"/></Unit>
+    <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
+    <Unit name="1/N2"><BaseUnit kg="-2" m="-2" s="4"/></Unit>
+    <Unit name="m/(N.s)"><BaseUnit kg="-1" s="1"/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="ForceLaw" description="Law giving the desired damper force f_d">
@@ -131,20 +135,20 @@
       <Real min="0" start="0.000001"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="qAccel" valueReference="22" description="LQR cost: weight [s4/m2] on the sum of squared absolute floor accelerations" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+    <ScalarVariable name="qAccel" valueReference="22" description="LQR cost: weight on the sum of squared absolute floor accelerations" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s4/m2" min="0" start="1"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="qDrift" valueReference="23" description="LQR cost: weight [1/m2] on the sum of squared interstory drifts" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="qDrift" valueReference="23" description="LQR cost: weight on the sum of squared interstory drifts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="qVel" valueReference="24" description="LQR cost: weight [s2/m2] on the sum of squared floor velocities" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="qVel" valueReference="24" description="LQR cost: weight on the sum of squared floor velocities" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="rForce" valueReference="25" description="LQR cost: weight [1/N2] on the squared force; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.1"/>
+    <ScalarVariable name="rForce" valueReference="25" description="LQR cost: weight on the squared force; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="sigma1" valueReference="26" description="Known LuGre sigma1 of the damper (assumption i); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
@@ -175,8 +179,8 @@
       <Real min="1" start="10"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="L" valueReference="33" description="Observer gain L [m/(N.s)] of eq. (17) (the paper used 0.05)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="L" valueReference="33" description="Observer gain L of eq. (17) (the paper used 0.05)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/(N.s)" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 35 -->
     <ScalarVariable name="Gamma[1]" valueReference="34" description="Adaptation gain of theta[1] (constant diagonal Gamma, eq. 18); 0 freezes it" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{c0e18242-af76-a658-a397-7e9cf3000ad0}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{3dbb46a9-9d18-6f74-5127-9e2a146f9674}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -13,8 +13,12 @@
     <Unit name="N/V"><BaseUnit m="-1" s="1" A="1"/></Unit>
     <Unit name="N/(m.V)"><BaseUnit m="-2" s="1" A="1"/></Unit>
     <Unit name="N.s/(m.V)"><BaseUnit m="-2" s="2" A="1"/></Unit>
+    <Unit name="1/m2"><BaseUnit m="-2"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="s4/m2"><BaseUnit m="-2" s="4"/></Unit>
+    <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
+    <Unit name="1/N2"><BaseUnit kg="-2" m="-2" s="4"/></Unit>
+    <Unit name="m/(N.s)"><BaseUnit kg="-1" s="1"/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="ForceLaw" description="Law giving the desired damper force f_d">
@@ -203,20 +207,20 @@
       <Real min="0" start="0.000001"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="qAccel" valueReference="40" description="LQR cost: weight [s4/m2] on the sum of squared absolute floor accelerations" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="1"/>
+    <ScalarVariable name="qAccel" valueReference="40" description="LQR cost: weight on the sum of squared absolute floor accelerations" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s4/m2" min="0" start="1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="qDrift" valueReference="41" description="LQR cost: weight [1/m2] on the sum of squared interstory drifts" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="qDrift" valueReference="41" description="LQR cost: weight on the sum of squared interstory drifts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="qVel" valueReference="42" description="LQR cost: weight [s2/m2] on the sum of squared floor velocities" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="qVel" valueReference="42" description="LQR cost: weight on the sum of squared floor velocities" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s2/m2" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="rForce" valueReference="43" description="LQR cost: weight [1/N2] on the squared force; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0.1"/>
+    <ScalarVariable name="rForce" valueReference="43" description="LQR cost: weight on the squared force; must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/N2" min="0" start="0.1"/>
     </ScalarVariable>
     <!-- index 45 -->
     <ScalarVariable name="sigma1" valueReference="44" description="Known LuGre sigma1 of the damper (assumption i); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
@@ -247,8 +251,8 @@
       <Real min="1" start="10"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="L" valueReference="51" description="Observer gain L [m/(N.s)] of eq. (17) (the paper used 0.05)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0" start="0"/>
+    <ScalarVariable name="L" valueReference="51" description="Observer gain L of eq. (17) (the paper used 0.05)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/(N.s)" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 53 -->
     <ScalarVariable name="Gamma[1]" valueReference="52" description="Adaptation gain of theta[1] (constant diagonal Gamma, eq. 18); 0 freezes it" causality="parameter" variability="fixed" initial="exact">

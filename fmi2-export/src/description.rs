@@ -5,7 +5,7 @@
 //! at fmi2Instantiate to check the GUID it is given, so the generator lives inside the FMU binary.
 
 use crate::variables::{
-    Causality, EnumerationType, Initial, Unit, VarType, Variability, VariableTable,
+    Causality, EnumerationType, Initial, Unit, VarType, Variability, VariableTable, Vr,
 };
 use sha2::{Digest, Sha256};
 use std::fmt::Write;
@@ -29,13 +29,25 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     ("logCalls", "Every FMI function call with its arguments"),
 ];
 
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct DefaultExperiment {
     pub start_time: f64,
     pub stop_time: f64,
     pub step_size: f64,
     pub tolerance: Option<f64>,
 }
+
+/// The FMU version and generation tool every FMU built with this layer declares.
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");
+pub const GENERATION_TOOL: &str = concat!("mr-isolation-fmu packer ", env!("CARGO_PKG_VERSION"));
+
+/// The default experiment of every FMU of this project: 10 s with the 1 ms communication step.
+pub const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+    start_time: 0.0,
+    stop_time: 10.0,
+    step_size: 1e-3,
+    tolerance: None,
+};
 
 /// Everything that goes into modelDescription.xml.
 #[derive(Clone, Debug)]
@@ -49,6 +61,30 @@ pub struct ModelInfo {
     pub enumerations: Vec<EnumerationType>,
     pub default_experiment: DefaultExperiment,
     pub table: VariableTable,
+}
+
+impl ModelInfo {
+    /// The description of the model `identifier` (also its name) with the variables of `table`,
+    /// declaring the units they name and the enumeration types `enumerations`, with the
+    /// project's version, generation tool and [`DEFAULT_EXPERIMENT`].
+    pub fn new(
+        identifier: &'static str,
+        description: impl Into<String>,
+        table: VariableTable,
+        enumerations: Vec<EnumerationType>,
+    ) -> Self {
+        ModelInfo {
+            model_name: identifier.to_string(),
+            model_identifier: identifier,
+            description: description.into(),
+            version: VERSION,
+            generation_tool: GENERATION_TOOL,
+            units: table.used_units(),
+            enumerations,
+            default_experiment: DEFAULT_EXPERIMENT,
+            table,
+        }
+    }
 }
 
 pub fn escape(s: &str) -> String {
@@ -248,12 +284,12 @@ fn render(info: &ModelInfo, guid: &str) -> String {
 
     // ModelStructure: 1-based indices. Outputs list their direct feedthrough inputs; initial
     // unknowns (outputs and calculated parameters) depend on every exact parameter and input.
-    let index_list = |vrs: &mut dyn Iterator<Item = u32>| {
-        vrs.map(|vr| (vr + 1).to_string())
+    let index_list = |vrs: &mut dyn Iterator<Item = Vr>| {
+        vrs.map(|vr| (vr.0 + 1).to_string())
             .collect::<Vec<_>>()
             .join(" ")
     };
-    let knowns: Vec<u32> = info
+    let knowns: Vec<Vr> = info
         .table
         .vars
         .iter()
@@ -262,7 +298,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
             v.causality == Causality::Input
                 || (v.causality == Causality::Parameter && v.initial == Some(Initial::Exact))
         })
-        .map(|(i, _)| i as u32)
+        .map(|(i, _)| Vr(i as u32))
         .collect();
     let _ = writeln!(w, "  <ModelStructure>");
     let outputs: Vec<_> = info

@@ -62,7 +62,7 @@ fn guarded<T>(f: impl FnOnce() -> T) -> Result<T, String> {
 ///
 /// # Safety
 /// `c` must be null or a pointer returned by this library's fmi2Instantiate and not yet freed.
-unsafe fn with_instance<M: Model + Clone>(
+unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     function: &str,
     f: impl FnOnce(&mut Instance<M>) -> fmi2Status,
@@ -159,7 +159,7 @@ pub fn get_version() -> *const c_char {
 /// The arguments must follow the FMI 2.0 contract of fmi2Instantiate (strings NUL-terminated or
 /// null, `functions` null or pointing to a valid callback struct).
 #[allow(clippy::too_many_arguments)]
-pub unsafe fn instantiate<M: Model + Clone>(
+pub unsafe fn instantiate<M: Model>(
     instance_name: fmi2String,
     fmu_type: fmi2Type,
     guid: fmi2String,
@@ -226,7 +226,7 @@ pub unsafe fn instantiate<M: Model + Clone>(
 
 /// # Safety
 /// `c` must be null or a live instance of this library.
-pub unsafe fn free_instance<M: Model + Clone>(c: fmi2Component) {
+pub unsafe fn free_instance<M: Model>(c: fmi2Component) {
     if c.is_null() || (*(c as *mut Instance<M>)).tag != INSTANCE_TAG {
         return;
     }
@@ -240,7 +240,7 @@ pub unsafe fn free_instance<M: Model + Clone>(c: fmi2Component) {
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_debug_logging<M: Model + Clone>(
+pub unsafe fn set_debug_logging<M: Model>(
     c: fmi2Component,
     on: fmi2Boolean,
     n: usize,
@@ -290,7 +290,7 @@ pub unsafe fn set_debug_logging<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn setup_experiment<M: Model + Clone>(
+pub unsafe fn setup_experiment<M: Model>(
     c: fmi2Component,
     tol_defined: fmi2Boolean,
     tol: fmi2Real,
@@ -310,7 +310,7 @@ pub unsafe fn setup_experiment<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn enter_initialization_mode<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn enter_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2EnterInitializationMode", |inst| {
         inst.enter_initialization_mode()
     })
@@ -318,7 +318,7 @@ pub unsafe fn enter_initialization_mode<M: Model + Clone>(c: fmi2Component) -> f
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn exit_initialization_mode<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn exit_initialization_mode<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2ExitInitializationMode", |inst| {
         inst.exit_initialization_mode()
     })
@@ -326,13 +326,13 @@ pub unsafe fn exit_initialization_mode<M: Model + Clone>(c: fmi2Component) -> fm
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn terminate<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn terminate<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2Terminate", |inst| inst.terminate())
 }
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn reset<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn reset<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2Reset", |inst| inst.reset())
 }
 
@@ -340,7 +340,7 @@ macro_rules! getter {
     ($fname:ident, $cname:literal, $ty:ty, $group:expr, $conv:expr) => {
         /// # Safety
         /// FMI 2.0 contract.
-        pub unsafe fn $fname<M: Model + Clone>(
+        pub unsafe fn $fname<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             n: usize,
@@ -382,7 +382,7 @@ macro_rules! setter {
     ($fname:ident, $cname:literal, $ty:ty, $group:expr, $conv:expr) => {
         /// # Safety
         /// FMI 2.0 contract.
-        pub unsafe fn $fname<M: Model + Clone>(
+        pub unsafe fn $fname<M: Model>(
             c: fmi2Component,
             vr: *const fmi2ValueReference,
             n: usize,
@@ -422,7 +422,7 @@ setter!(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_string<M: Model + Clone>(
+pub unsafe fn get_string<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -443,7 +443,7 @@ pub unsafe fn get_string<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_string<M: Model + Clone>(
+pub unsafe fn set_string<M: Model>(
     c: fmi2Component,
     vr: *const fmi2ValueReference,
     n: usize,
@@ -471,10 +471,7 @@ unsafe fn snapshot_ref<'a>(p: fmi2FMUstate) -> Option<&'a mut Snapshot> {
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_fmu_state<M: Model + Clone>(
-    c: fmi2Component,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
+pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, "fmi2GetFMUstate", |inst| {
         if let Err(s) = inst.check_state("fmi2GetFMUstate", allowed::ANY) {
             return s;
@@ -500,7 +497,7 @@ pub unsafe fn get_fmu_state<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_fmu_state<M: Model + Clone>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetFMUstate", |inst| {
         if let Err(s) = inst.check_state("fmi2SetFMUstate", allowed::ANY) {
             return s;
@@ -518,10 +515,7 @@ pub unsafe fn set_fmu_state<M: Model + Clone>(c: fmi2Component, state: fmi2FMUst
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn free_fmu_state<M: Model + Clone>(
-    c: fmi2Component,
-    state: *mut fmi2FMUstate,
-) -> fmi2Status {
+pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, "fmi2FreeFMUstate", |inst| {
         if state.is_null() || (*state).is_null() {
             return fmi2OK; // nothing to free
@@ -544,7 +538,7 @@ pub unsafe fn free_fmu_state<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn serialized_fmu_state_size<M: Model + Clone>(
+pub unsafe fn serialized_fmu_state_size<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     size: *mut usize,
@@ -568,7 +562,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn serialize_fmu_state<M: Model + Clone>(
+pub unsafe fn serialize_fmu_state<M: Model>(
     c: fmi2Component,
     state: fmi2FMUstate,
     out: *mut fmi2Byte,
@@ -605,7 +599,7 @@ pub unsafe fn serialize_fmu_state<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn deserialize_fmu_state<M: Model + Clone>(
+pub unsafe fn deserialize_fmu_state<M: Model>(
     c: fmi2Component,
     data: *const fmi2Byte,
     size: usize,
@@ -639,8 +633,7 @@ pub unsafe fn deserialize_fmu_state<M: Model + Clone>(
             return fmi2Error;
         }
         // Check the model part now, so a bad state is refused here rather than at fmi2SetFMUstate.
-        let mut probe = inst.model.clone();
-        if let Err(e) = probe.restore_state(&snap.values, &snap.model) {
+        if let Err(e) = inst.restored(&snap) {
             inst.log.error(&format!("fmi2DeSerializeFMUstate: {e}"));
             return fmi2Error;
         }
@@ -660,7 +653,7 @@ pub unsafe fn deserialize_fmu_state<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_directional_derivative<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2GetDirectionalDerivative", |inst| {
         inst.log.error("fmi2GetDirectionalDerivative is not supported (providesDirectionalDerivative=\"false\")");
         fmi2Error
@@ -669,7 +662,7 @@ pub unsafe fn get_directional_derivative<M: Model + Clone>(c: fmi2Component) -> 
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn set_real_input_derivatives<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn set_real_input_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2SetRealInputDerivatives", |inst| {
         inst.log.error("fmi2SetRealInputDerivatives is not supported (canInterpolateInputs=\"false\"): inputs are held constant over a step");
         fmi2Error
@@ -678,7 +671,7 @@ pub unsafe fn set_real_input_derivatives<M: Model + Clone>(c: fmi2Component) -> 
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_real_output_derivatives<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2GetRealOutputDerivatives", |inst| {
         inst.log.error(
             "fmi2GetRealOutputDerivatives is not supported (maxOutputDerivativeOrder=\"0\")",
@@ -689,7 +682,7 @@ pub unsafe fn get_real_output_derivatives<M: Model + Clone>(c: fmi2Component) ->
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn do_step<M: Model + Clone>(
+pub unsafe fn do_step<M: Model>(
     c: fmi2Component,
     t: fmi2Real,
     h: fmi2Real,
@@ -705,14 +698,14 @@ pub unsafe fn do_step<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn cancel_step<M: Model + Clone>(c: fmi2Component) -> fmi2Status {
+pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
     with_instance::<M>(c, "fmi2CancelStep", |inst| {
         inst.log.error("fmi2CancelStep: this FMU never runs a step asynchronously (canRunAsynchronuously=\"false\"), so there is no step to cancel");
         fmi2Error
     })
 }
 
-unsafe fn status_common<M: Model + Clone, T>(
+unsafe fn status_common<M: Model, T>(
     c: fmi2Component,
     function: &str,
     kind: fmi2StatusKind,
@@ -743,7 +736,7 @@ unsafe fn status_common<M: Model + Clone, T>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_status<M: Model + Clone>(
+pub unsafe fn get_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Status,
@@ -753,7 +746,7 @@ pub unsafe fn get_status<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_real_status<M: Model + Clone>(
+pub unsafe fn get_real_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
@@ -765,7 +758,7 @@ pub unsafe fn get_real_status<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_integer_status<M: Model + Clone>(
+pub unsafe fn get_integer_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Integer,
@@ -775,7 +768,7 @@ pub unsafe fn get_integer_status<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_boolean_status<M: Model + Clone>(
+pub unsafe fn get_boolean_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
@@ -787,7 +780,7 @@ pub unsafe fn get_boolean_status<M: Model + Clone>(
 
 /// # Safety
 /// FMI 2.0 contract.
-pub unsafe fn get_string_status<M: Model + Clone>(
+pub unsafe fn get_string_status<M: Model>(
     c: fmi2Component,
     kind: fmi2StatusKind,
     value: *mut fmi2String,

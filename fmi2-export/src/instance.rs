@@ -9,7 +9,7 @@ use crate::description::{content_guid, ModelInfo};
 use crate::logger::Logger;
 use crate::state::{Snapshot, SNAPSHOT_TAG};
 use crate::types::*;
-use crate::variables::{Causality, Initial, VarType, Variability, Variable};
+use crate::variables::{Causality, Initial, Values, VarType, Variability, Variable, Vr};
 use crate::{Model, StepOutcome};
 
 /// The FMI 2.0 Co-Simulation states this FMU can be in (no asynchronous steps, so no
@@ -77,8 +77,6 @@ pub mod allowed {
     pub const SET: &[S] = &[S::Instantiated, S::InitializationMode, S::StepComplete];
     pub const DO_STEP: &[S] = &[S::StepComplete];
     pub const STATUS: &[S] = &[S::StepComplete, S::StepFailed, S::Terminated];
-    pub const INPUT_DERIVATIVES: &[S] = &[S::Instantiated, S::InitializationMode, S::StepComplete];
-    pub const OUTPUT_DERIVATIVES: &[S] = &[S::StepComplete, S::StepFailed, S::Terminated, S::Error];
 }
 
 /// What fmi2Get/Set need to know of a variable, packed for the per-step fast path (the full
@@ -122,10 +120,11 @@ pub struct Instance<M: Model> {
     pub guid: String,
     pub log: Logger,
     pub state: MachineState,
-    pub values: Vec<f64>,
+    pub values: Values,
     access: Vec<Access>,
     pub model: M,
-    pristine: M,
+    /// Set up at fmi2ExitInitializationMode; `None` before it and after fmi2Reset.
+    pub running: Option<M::Running>,
     pub time: f64,
     pub start_time: f64,
     pub stop_time: Option<f64>,
@@ -138,7 +137,12 @@ fn time_matches(expected: f64, given: f64) -> bool {
     (expected - given).abs() <= 1e-9 * expected.abs().max(1.0)
 }
 
-impl<M: Model + Clone> Instance<M> {
+/// The first value of the model part of a snapshot: whether the model was initialized (its
+/// [`Model::save_state`] follows) or not (nothing follows).
+const NOT_INITIALIZED: f64 = 0.0;
+const INITIALIZED: f64 = 1.0;
+
+impl<M: Model> Instance<M> {
     /// fmi2Instantiate after the C arguments are checked. `Err` carries the message to log.
     pub fn new(
         log: Logger,
@@ -176,8 +180,8 @@ impl<M: Model + Clone> Instance<M> {
             guid: own,
             log,
             state: S::Instantiated,
-            pristine: model.clone(),
             model,
+            running: None,
             time: 0.0,
             start_time: 0.0,
             stop_time: None,
@@ -256,11 +260,9 @@ impl<M: Model + Clone> Instance<M> {
         if let Err(s) = self.check_state("fmi2ExitInitializationMode", allowed::EXIT_INIT) {
             return s;
         }
-        for (vr, var) in self.info.table.vars.iter().enumerate() {
-            if matches!(var.causality, Causality::Parameter | Causality::Input)
-                && !var.accepts(self.values[vr])
-            {
-                let v = self.values[vr];
+        for (i, var) in self.info.table.vars.iter().enumerate() {
+            let v = self.values[Vr(i as u32)];
+            if matches!(var.causality, Causality::Parameter | Causality::Input) && !var.accepts(v) {
                 return self.fail(format!(
                     "fmi2ExitInitializationMode: {} \"{}\" = {v} is outside its allowed range {}",
                     kind_name(var),
@@ -269,11 +271,12 @@ impl<M: Model + Clone> Instance<M> {
                 ));
             }
         }
-        if let Err(e) = self
+        match self
             .model
             .initialize(&mut self.values, self.start_time, &self.log)
         {
-            return self.fail(format!("fmi2ExitInitializationMode: {e}"));
+            Ok(running) => self.running = Some(running),
+            Err(e) => return self.fail(format!("fmi2ExitInitializationMode: {e}")),
         }
         self.time = self.start_time;
         self.outputs_stale = false;
@@ -292,7 +295,7 @@ impl<M: Model + Clone> Instance<M> {
     }
 
     pub fn reset(&mut self) -> fmi2Status {
-        self.model = self.pristine.clone();
+        self.running = None;
         self.values = self.info.table.start_values();
         self.state = S::Instantiated;
         self.time = 0.0;
@@ -333,8 +336,8 @@ impl<M: Model + Clone> Instance<M> {
 
     fn refresh_outputs(&mut self) {
         if self.outputs_stale && matches!(self.state, S::StepComplete | S::InitializationMode) {
-            if self.state == S::StepComplete {
-                self.model.update_outputs(&mut self.values);
+            if let (S::StepComplete, Some(running)) = (self.state, self.running.as_mut()) {
+                self.model.update_outputs(running, &mut self.values);
             }
             self.outputs_stale = false;
         }
@@ -365,7 +368,7 @@ impl<M: Model + Clone> Instance<M> {
         }
         self.refresh_outputs();
         for (i, &vr) in vrs.iter().enumerate() {
-            out(i, self.values[vr as usize]);
+            out(i, self.values[Vr(vr)]);
         }
         fmi2OK
     }
@@ -394,7 +397,7 @@ impl<M: Model + Clone> Instance<M> {
             });
             if ok {
                 for (i, &vr) in vrs.iter().enumerate() {
-                    self.values[vr as usize] = value(i);
+                    self.values[Vr(vr)] = value(i);
                 }
                 self.outputs_stale |= inputs_changed;
                 return fmi2OK;
@@ -428,7 +431,7 @@ impl<M: Model + Clone> Instance<M> {
             inputs_changed |= var.causality == Causality::Input;
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            self.values[vr as usize] = value(i);
+            self.values[Vr(vr)] = value(i);
         }
         self.outputs_stale |= inputs_changed;
         fmi2OK
@@ -460,7 +463,18 @@ impl<M: Model + Clone> Instance<M> {
             }
         }
         self.refresh_outputs();
-        match self.model.do_step(&mut self.values, t, h, &self.log) {
+        let Some(running) = self.running.as_mut() else {
+            self.state = S::StepFailed;
+            self.log.discard(&format!(
+                "fmi2DoStep: {} is not initialized (an FMU state from before initialization was set)",
+                self.info.model_identifier
+            ));
+            return fmi2Discard;
+        };
+        match self
+            .model
+            .do_step(running, &mut self.values, t, h, &self.log)
+        {
             StepOutcome::Done => {
                 self.time = t + h;
                 // A feedthrough model's outputs at t + h depend on the inputs the master sets
@@ -480,15 +494,48 @@ impl<M: Model + Clone> Instance<M> {
 
     pub fn snapshot(&self) -> Snapshot {
         let mut model = Vec::new();
-        self.model.save_state(&mut model);
+        match &self.running {
+            None => model.push(NOT_INITIALIZED),
+            Some(running) => {
+                model.push(INITIALIZED);
+                self.model.save_state(running, &mut model);
+            }
+        }
         Snapshot {
             tag: SNAPSHOT_TAG,
             machine: self.state as u8,
             outputs_stale: self.outputs_stale,
             time: self.time,
-            values: self.values.clone(),
+            values: self.values.as_slice().to_vec(),
             model,
         }
+    }
+
+    /// The value vector and model state `snap` holds, checked against this instance.
+    pub fn restored(&self, snap: &Snapshot) -> Result<(Values, Option<M::Running>), String> {
+        if snap.values.len() != self.values.len() {
+            return Err(format!(
+                "the FMU state holds {} values, this instance has {} variables",
+                snap.values.len(),
+                self.values.len()
+            ));
+        }
+        let values = Values::from(snap.values.clone());
+        let running = match snap.model.split_first() {
+            Some((&NOT_INITIALIZED, [])) => None,
+            Some((&INITIALIZED, data)) => Some(self.model.restore_state(
+                self.running.as_ref(),
+                &values,
+                data,
+            )?),
+            _ => {
+                return Err(format!(
+                    "the FMU state's model part ({} values) is not one this FMU wrote",
+                    snap.model.len()
+                ))
+            }
+        };
+        Ok((values, running))
     }
 
     pub fn restore(&mut self, function: &str, snap: &Snapshot) -> fmi2Status {
@@ -498,19 +545,13 @@ impl<M: Model + Clone> Instance<M> {
                 snap.machine
             ));
         };
-        if snap.values.len() != self.values.len() {
-            return self.fail(format!(
-                "{function}: the FMU state holds {} values, this instance has {} variables",
-                snap.values.len(),
-                self.values.len()
-            ));
+        match self.restored(snap) {
+            Ok((values, running)) => {
+                self.values = values;
+                self.running = running;
+            }
+            Err(e) => return self.fail(format!("{function}: {e}")),
         }
-        let mut model = self.model.clone();
-        if let Err(e) = model.restore_state(&snap.values, &snap.model) {
-            return self.fail(format!("{function}: {e}"));
-        }
-        self.model = model;
-        self.values.copy_from_slice(&snap.values);
         self.state = machine;
         self.time = snap.time;
         self.outputs_stale = snap.outputs_stale;

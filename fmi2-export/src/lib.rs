@@ -11,6 +11,7 @@
 pub mod description;
 pub mod ffi;
 pub mod instance;
+mod layout;
 pub mod logger;
 pub mod state;
 #[cfg(feature = "testing")]
@@ -19,12 +20,13 @@ pub mod types;
 pub mod variables;
 
 pub use description::{
-    content_guid, model_description_xml, DefaultExperiment, ModelInfo, LOG_CATEGORIES,
+    content_guid, model_description_xml, DefaultExperiment, ModelInfo, DEFAULT_EXPERIMENT,
+    LOG_CATEGORIES,
 };
 pub use logger::Logger;
 pub use variables::{
-    Causality, EnumerationType, Initial, Unit, VarType, Variability, Variable, VariableTable,
-    VrRange,
+    Causality, EnumerationType, Initial, Range, Unit, Values, VarType, Variability, Variable,
+    VariableTable, Vr, VrRange, NON_NEGATIVE, UNBOUNDED,
 };
 
 use std::path::Path;
@@ -39,14 +41,22 @@ pub enum StepOutcome {
     Discard(String),
 }
 
-/// A model behind an FMU. All variable values live in the instance's value vector (indexed by
-/// value reference, laid out by the model's [`VariableTable`]); the model reads its parameters and
-/// inputs from it and writes its outputs and calculated parameters into it.
-pub trait Model: Sized + Send + 'static {
+/// A model behind an FMU: its variable table and its physics. The model value itself is the
+/// fixed part (typically the value references of its variables); what initialization sets up is
+/// its [`Model::Running`] state, which the export layer keeps (none before
+/// fmi2ExitInitializationMode and after fmi2Reset), saves and restores with the FMU state.
+///
+/// All variable values live in the instance's [`Values`] (indexed by value reference, laid out by
+/// the model's [`VariableTable`]); the model reads its parameters and inputs from them and writes
+/// its outputs and calculated parameters into them.
+pub trait Model: Clone + Send + 'static {
     /// Whether outputs depend directly on inputs (declared feedthrough). Such a model's outputs
     /// are recomputed lazily by [`Model::update_outputs`] when read after a step or after inputs
     /// changed, so its doStep need not compute them.
     const OUTPUTS_DEPEND_ON_INPUTS: bool = false;
+
+    /// The internal state set up by [`Model::initialize`] (everything not in the value vector).
+    type Running: Clone + Send + 'static;
 
     /// Build the description and a model for the FMU's resources folder (`None`: the built-in
     /// default configuration). Called at fmi2Instantiate and by the packaging tool.
@@ -56,25 +66,38 @@ pub trait Model: Sized + Send + 'static {
     /// and its allowed range), set up the internal state, and write the outputs and calculated
     /// parameters at the start time into `values`.
     fn initialize(
-        &mut self,
-        values: &mut [f64],
+        &self,
+        values: &mut Values,
         start_time: f64,
         log: &Logger,
-    ) -> Result<(), String>;
+    ) -> Result<Self::Running, String>;
 
     /// fmi2DoStep from `t` to `t + h` with the inputs in `values` held; write the outputs at
     /// `t + h`. Must not allocate.
-    fn do_step(&mut self, values: &mut [f64], t: f64, h: f64, log: &Logger) -> StepOutcome;
+    fn do_step(
+        &self,
+        running: &mut Self::Running,
+        values: &mut Values,
+        t: f64,
+        h: f64,
+        log: &Logger,
+    ) -> StepOutcome;
 
     /// Recompute the outputs that feed through from inputs changed since the last step (only for
     /// models that declare output dependencies on inputs). Must not allocate.
-    fn update_outputs(&mut self, _values: &mut [f64]) {}
+    fn update_outputs(&self, _running: &mut Self::Running, _values: &mut Values) {}
 
-    /// Append the internal state (everything not in the value vector) to `out`.
-    fn save_state(&self, out: &mut Vec<f64>);
+    /// Append the internal state to `out`.
+    fn save_state(&self, running: &Self::Running, out: &mut Vec<f64>);
 
-    /// Restore what [`Model::save_state`] wrote. `values` is the value vector saved with it
-    /// (parameters included), so a model that was not initialized, or was initialized with other
-    /// parameters, can rebuild itself first. `Err` if `data` does not fit.
-    fn restore_state(&mut self, values: &[f64], data: &[f64]) -> Result<(), String>;
+    /// Rebuild the internal state [`Model::save_state`] wrote into `data`. `values` is the value
+    /// vector saved with it (parameters included), so the model can set itself up for those
+    /// parameters; `current` is the instance's present state, which it may reuse when the
+    /// parameters are the same. `Err` if `data` does not fit.
+    fn restore_state(
+        &self,
+        current: Option<&Self::Running>,
+        values: &Values,
+        data: &[f64],
+    ) -> Result<Self::Running, String>;
 }

@@ -42,7 +42,7 @@ pub enum VarType {
     },
     Integer,
     Boolean,
-    /// Index into [`ModelInfo::enumerations`].
+    /// Declared by the [`EnumerationType`] of this name in `ModelInfo::enumerations`.
     Enumeration {
         type_name: &'static str,
     },
@@ -72,7 +72,7 @@ pub struct Variable {
     pub max: Option<f64>,
     /// For outputs: the value references of the inputs it depends on directly (feedthrough).
     /// `Some(vec![])` declares no direct dependency.
-    pub dependencies: Option<Vec<u32>>,
+    pub dependencies: Option<Vec<Vr>>,
 }
 
 impl Variable {
@@ -113,7 +113,7 @@ pub struct EnumerationType {
 }
 
 /// A unit in SI base units: exponents of kg, m, s, A (the only ones these models need).
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Unit {
     pub name: &'static str,
     pub kg: i32,
@@ -122,36 +122,149 @@ pub struct Unit {
     pub a: i32,
 }
 
-/// The variables of one model, in value-reference order, built with the `add_*` methods which
-/// return the value reference (= index) of what they added.
-#[derive(Clone, Debug, Default)]
-pub struct VariableTable {
-    pub vars: Vec<Variable>,
+/// A value reference: the index of a variable in its [`VariableTable`] and in the instance's
+/// [`Values`]. A newtype so that a value reference cannot be mixed up with a count or a position.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub struct Vr(pub u32);
+
+impl Vr {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+impl From<Vr> for u32 {
+    fn from(vr: Vr) -> u32 {
+        vr.0
+    }
+}
+
+impl std::fmt::Display for Vr {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.fmt(f)
+    }
 }
 
 /// A contiguous range of value references `first .. first + len` (an array variable `name[1..len]`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct VrRange {
-    pub first: u32,
+    pub first: Vr,
     pub len: u32,
 }
 
 impl VrRange {
-    pub fn vr(&self, i: usize) -> u32 {
+    /// The value reference of element `i` (0-based; the variable is `name[i + 1]`).
+    pub fn vr(&self, i: usize) -> Vr {
         debug_assert!(i < self.len as usize);
-        self.first + i as u32
+        Vr(self.first.0 + i as u32)
     }
-    pub fn index(&self, i: usize) -> usize {
-        self.vr(i) as usize
+    pub fn len(&self) -> usize {
+        self.len as usize
     }
-    pub fn indices(&self) -> std::ops::Range<usize> {
-        self.first as usize..(self.first + self.len) as usize
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+    pub fn iter(&self) -> impl Iterator<Item = Vr> {
+        (self.first.0..self.first.0 + self.len).map(Vr)
+    }
+    fn indices(&self) -> std::ops::Range<usize> {
+        self.first.index()..self.first.index() + self.len as usize
     }
 }
 
+/// The value vector of an instance: the value of every variable (integers and booleans as f64),
+/// indexed by [`Vr`] (one value) or [`VrRange`] (a slice).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Values(Vec<f64>);
+
+impl Values {
+    pub fn as_slice(&self) -> &[f64] {
+        &self.0
+    }
+    pub fn len(&self) -> usize {
+        self.0.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.0.is_empty()
+    }
+    pub fn into_vec(self) -> Vec<f64> {
+        self.0
+    }
+}
+
+impl From<Vec<f64>> for Values {
+    fn from(v: Vec<f64>) -> Self {
+        Values(v)
+    }
+}
+
+impl std::ops::Index<Vr> for Values {
+    type Output = f64;
+    fn index(&self, vr: Vr) -> &f64 {
+        &self.0[vr.index()]
+    }
+}
+
+impl std::ops::IndexMut<Vr> for Values {
+    fn index_mut(&mut self, vr: Vr) -> &mut f64 {
+        &mut self.0[vr.index()]
+    }
+}
+
+impl std::ops::Index<VrRange> for Values {
+    type Output = [f64];
+    fn index(&self, r: VrRange) -> &[f64] {
+        &self.0[r.indices()]
+    }
+}
+
+impl std::ops::IndexMut<VrRange> for Values {
+    fn index_mut(&mut self, r: VrRange) -> &mut [f64] {
+        &mut self.0[r.indices()]
+    }
+}
+
+/// A (min, max) range; `None` is unbounded on that side.
+pub type Range = (Option<f64>, Option<f64>);
+/// `[0, inf)`.
+pub const NON_NEGATIVE: Range = (Some(0.0), None);
+pub const UNBOUNDED: Range = (None, None);
+
+/// The variables of one model, in value-reference order, built with the methods below, each of
+/// which returns the value reference (= index) of what it added. Every unit a variable names must
+/// be in the table's unit registry ([`VariableTable::with_units`]); the model description
+/// declares exactly the units the table uses.
+#[derive(Clone, Debug, Default)]
+pub struct VariableTable {
+    pub vars: Vec<Variable>,
+    units: &'static [Unit],
+}
+
 impl VariableTable {
+    /// A table whose variables have no units.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// A table whose variables may name the units of `registry`.
+    pub fn with_units(registry: &'static [Unit]) -> Self {
+        VariableTable {
+            vars: Vec::new(),
+            units: registry,
+        }
+    }
+
+    /// The registry units the variables use, in registry order.
+    pub fn used_units(&self) -> Vec<Unit> {
+        self.units
+            .iter()
+            .filter(|u| {
+                self.vars
+                    .iter()
+                    .any(|v| matches!(v.var_type, VarType::Real { unit: Some(n) } if n == u.name))
+            })
+            .copied()
+            .collect()
     }
 
     pub fn len(&self) -> usize {
@@ -166,21 +279,56 @@ impl VariableTable {
         self.vars.get(vr as usize)
     }
 
-    pub fn find(&self, name: &str) -> Option<u32> {
+    pub fn find(&self, name: &str) -> Option<Vr> {
         self.vars
             .iter()
             .position(|v| v.name == name)
-            .map(|i| i as u32)
+            .map(|i| Vr(i as u32))
     }
 
-    pub fn push(&mut self, var: Variable) -> u32 {
+    /// The value reference the next variable will get.
+    fn next_vr(&self) -> Vr {
+        Vr(self.vars.len() as u32)
+    }
+
+    /// Every input declared so far (the dependencies of an output that feeds through from all).
+    pub fn inputs(&self) -> Vec<Vr> {
+        (0..self.vars.len())
+            .filter(|&i| self.vars[i].causality == Causality::Input)
+            .map(|i| Vr(i as u32))
+            .collect()
+    }
+
+    /// Add `var`. Panics on a duplicate name or a unit outside the registry: programming errors
+    /// that every FMU's tests run into.
+    pub fn push(&mut self, var: Variable) -> Vr {
         assert!(
             self.find(&var.name).is_none(),
             "duplicate variable name {}",
             var.name
         );
+        if let VarType::Real { unit: Some(u) } = var.var_type {
+            assert!(
+                self.units.iter().any(|r| r.name == u),
+                "variable {}: unit {u} is not in the unit registry",
+                var.name
+            );
+        }
+        let vr = self.next_vr();
         self.vars.push(var);
-        (self.vars.len() - 1) as u32
+        vr
+    }
+
+    /// An array variable `name[1..=n]`: `add(table, i)` adds element `i` (1-based).
+    pub fn array(&mut self, n: usize, mut add: impl FnMut(&mut Self, usize) -> Vr) -> VrRange {
+        let first = self.next_vr();
+        for i in 1..=n {
+            add(self, i);
+        }
+        VrRange {
+            first,
+            len: n as u32,
+        }
     }
 
     /// A Real parameter (fixed unless `tunable`) with start value and optional range.
@@ -189,9 +337,9 @@ impl VariableTable {
         name: &str,
         unit: Option<&'static str>,
         start: f64,
-        range: (Option<f64>, Option<f64>),
+        range: Range,
         description: &str,
-    ) -> u32 {
+    ) -> Vr {
         self.push(Variable {
             name: name.to_string(),
             description: description.to_string(),
@@ -212,27 +360,22 @@ impl VariableTable {
         name: &str,
         unit: Option<&'static str>,
         starts: &[f64],
-        range: (Option<f64>, Option<f64>),
+        range: Range,
         description: impl Fn(usize) -> String,
     ) -> VrRange {
-        let first = self.vars.len() as u32;
-        for (i, &s) in starts.iter().enumerate() {
-            self.parameter(
-                &format!("{name}[{}]", i + 1),
+        self.array(starts.len(), |t, i| {
+            t.parameter(
+                &format!("{name}[{i}]"),
                 unit,
-                s,
+                starts[i - 1],
                 range,
-                &description(i + 1),
-            );
-        }
-        VrRange {
-            first,
-            len: starts.len() as u32,
-        }
+                &description(i),
+            )
+        })
     }
 
     /// A Boolean fixed parameter.
-    pub fn boolean_parameter(&mut self, name: &str, start: bool, description: &str) -> u32 {
+    pub fn boolean_parameter(&mut self, name: &str, start: bool, description: &str) -> Vr {
         self.push(Variable {
             name: name.to_string(),
             description: description.to_string(),
@@ -254,7 +397,7 @@ impl VariableTable {
         ty: &EnumerationType,
         start: i32,
         description: &str,
-    ) -> u32 {
+    ) -> Vr {
         let lo = ty.items.iter().map(|i| i.1).min().unwrap_or(0);
         let hi = ty.items.iter().map(|i| i.1).max().unwrap_or(0);
         self.push(Variable {
@@ -271,14 +414,15 @@ impl VariableTable {
         })
     }
 
-    /// A continuous Real input with start value.
+    /// A continuous Real input with start value and range (a value outside is refused when set).
     pub fn input(
         &mut self,
         name: &str,
         unit: Option<&'static str>,
         start: f64,
+        range: Range,
         description: &str,
-    ) -> u32 {
+    ) -> Vr {
         self.push(Variable {
             name: name.to_string(),
             description: description.to_string(),
@@ -287,8 +431,8 @@ impl VariableTable {
             initial: None,
             var_type: VarType::Real { unit },
             start: Some(start),
-            min: None,
-            max: None,
+            min: range.0,
+            max: range.1,
             dependencies: None,
         })
     }
@@ -299,16 +443,12 @@ impl VariableTable {
         name: &str,
         unit: Option<&'static str>,
         n: usize,
+        range: Range,
         description: impl Fn(usize) -> String,
     ) -> VrRange {
-        let first = self.vars.len() as u32;
-        for i in 1..=n {
-            self.input(&format!("{name}[{i}]"), unit, 0.0, &description(i));
-        }
-        VrRange {
-            first,
-            len: n as u32,
-        }
+        self.array(n, |t, i| {
+            t.input(&format!("{name}[{i}]"), unit, 0.0, range, &description(i))
+        })
     }
 
     /// A continuous Real output; `dependencies` lists the inputs it feeds through from.
@@ -316,9 +456,9 @@ impl VariableTable {
         &mut self,
         name: &str,
         unit: Option<&'static str>,
-        dependencies: Vec<u32>,
+        dependencies: &[Vr],
         description: &str,
-    ) -> u32 {
+    ) -> Vr {
         self.push(Variable {
             name: name.to_string(),
             description: description.to_string(),
@@ -329,31 +469,22 @@ impl VariableTable {
             start: None,
             min: None,
             max: None,
-            dependencies: Some(dependencies),
+            dependencies: Some(dependencies.to_vec()),
         })
     }
 
+    /// An array of continuous Real outputs `name[1..=n]`, each with the same `dependencies`.
     pub fn output_array(
         &mut self,
         name: &str,
         unit: Option<&'static str>,
         n: usize,
-        dependencies: &[u32],
+        dependencies: &[Vr],
         description: impl Fn(usize) -> String,
     ) -> VrRange {
-        let first = self.vars.len() as u32;
-        for i in 1..=n {
-            self.output(
-                &format!("{name}[{i}]"),
-                unit,
-                dependencies.to_vec(),
-                &description(i),
-            );
-        }
-        VrRange {
-            first,
-            len: n as u32,
-        }
+        self.array(n, |t, i| {
+            t.output(&format!("{name}[{i}]"), unit, dependencies, &description(i))
+        })
     }
 
     /// A calculated parameter (computed at initialization from the parameters).
@@ -362,7 +493,7 @@ impl VariableTable {
         name: &str,
         unit: Option<&'static str>,
         description: &str,
-    ) -> u32 {
+    ) -> Vr {
         self.push(Variable {
             name: name.to_string(),
             description: description.to_string(),
@@ -378,7 +509,7 @@ impl VariableTable {
     }
 
     /// The start values of every variable, in value-reference order.
-    pub fn start_values(&self) -> Vec<f64> {
-        self.vars.iter().map(Variable::initial_value).collect()
+    pub fn start_values(&self) -> Values {
+        Values(self.vars.iter().map(Variable::initial_value).collect())
     }
 }

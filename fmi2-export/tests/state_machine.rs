@@ -1,5 +1,5 @@
 //! The export layer through its C entry points, with a tiny model that knows nothing of
-//! buildings: y = gain u + acc (feedthrough), acc' = u (state). Every refused call must return
+//! buildings (`examples/gain_integrator.rs`): y = gain u + acc (feedthrough), acc' = u (state). Every refused call must return
 //! fmi2Error and log a message that says why; nothing may crash.
 
 use fmi2_export::testing::{callbacks, last_error, messages, take_messages};
@@ -8,11 +8,13 @@ use fmi2_export::*;
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
-#[derive(Clone)]
-struct Dummy {
-    acc: f64,
-}
+// The model of the crate's example, with its C entry points (`export_fmi2_cs!` in the example).
+#[path = "../examples/gain_integrator.rs"]
+#[allow(dead_code)]
+mod gain_integrator;
+use gain_integrator::*;
 
+// The value references an importer reads from the XML.
 const GAIN: u32 = 0;
 const COUNT: u32 = 1;
 const FLAG: u32 = 2;
@@ -21,104 +23,14 @@ const Y: u32 = 4;
 const ACC: u32 = 5;
 
 fn info() -> ModelInfo {
-    let mut t = VariableTable::new();
+    let (info, model) = GainIntegrator::new();
+    let vr = &model.vr;
     assert_eq!(
-        t.parameter(
-            "gain",
-            None,
-            2.0,
-            (Some(0.0), Some(100.0)),
-            "Gain; must be > 0"
-        ),
-        GAIN
+        [vr.gain, vr.count, vr.flag, vr.u, vr.y, vr.acc],
+        [GAIN, COUNT, FLAG, U, Y, ACC].map(Vr)
     );
-    assert_eq!(
-        t.push(Variable {
-            name: "count".into(),
-            description: "An integer".into(),
-            causality: Causality::Parameter,
-            variability: Variability::Tunable,
-            initial: Some(Initial::Exact),
-            var_type: VarType::Integer,
-            start: Some(3.0),
-            min: Some(0.0),
-            max: Some(10.0),
-            dependencies: None,
-        }),
-        COUNT
-    );
-    assert_eq!(t.boolean_parameter("flag", true, "A flag"), FLAG);
-    assert_eq!(
-        t.input(
-            "u",
-            None,
-            0.0,
-            "Input (13 makes the model panic, 666 makes it discard)"
-        ),
-        U
-    );
-    assert_eq!(t.output("y", None, vec![U], "gain u + acc"), Y);
-    assert_eq!(t.output("acc", None, vec![], "Integral of u"), ACC);
-    ModelInfo {
-        model_name: "Dummy".into(),
-        model_identifier: "Dummy",
-        description: "Export-layer test model".into(),
-        version: "0",
-        generation_tool: "test",
-        units: vec![],
-        enumerations: vec![],
-        default_experiment: DefaultExperiment {
-            start_time: 0.0,
-            stop_time: 1.0,
-            step_size: 0.1,
-            tolerance: None,
-        },
-        table: t,
-    }
+    info
 }
-
-impl Model for Dummy {
-    fn describe(_: Option<&std::path::Path>) -> Result<(ModelInfo, Self), String> {
-        Ok((info(), Dummy { acc: 0.0 }))
-    }
-    fn initialize(&mut self, v: &mut [f64], _: f64, _: &Logger) -> Result<(), String> {
-        if v[GAIN as usize] == 0.0 {
-            return Err("parameter \"gain\" = 0 is outside its allowed range (0, 100]".into());
-        }
-        self.update_outputs(v);
-        Ok(())
-    }
-    fn do_step(&mut self, v: &mut [f64], _: f64, h: f64, _: &Logger) -> StepOutcome {
-        let u = v[U as usize];
-        if u == 13.0 {
-            panic!("unlucky input");
-        }
-        if u == 666.0 {
-            return StepOutcome::Discard("the input is evil".into());
-        }
-        self.acc += u * h;
-        self.update_outputs(v);
-        StepOutcome::Done
-    }
-    fn update_outputs(&mut self, v: &mut [f64]) {
-        v[Y as usize] = v[GAIN as usize] * v[U as usize] + self.acc;
-        v[ACC as usize] = self.acc;
-    }
-    fn save_state(&self, out: &mut Vec<f64>) {
-        out.push(self.acc);
-    }
-    fn restore_state(&mut self, _: &[f64], d: &[f64]) -> Result<(), String> {
-        match d {
-            [a] => {
-                self.acc = *a;
-                Ok(())
-            }
-            _ => Err(format!("expected 1 value, got {}", d.len())),
-        }
-    }
-}
-
-export_fmi2_cs!(Dummy);
 
 /// Compile-time check: every entry point has the type of the official FMI 2.0 headers.
 #[test]

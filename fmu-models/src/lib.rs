@@ -3,14 +3,17 @@
 //! [`controller`] is `MRDamperController`,
 //! [`damper`] is `MRDamper` (the damper alone).
 //!
-//! The C entry points are not here: each FMU's thin cdylib crate (`plant-fmu/`, `controller-fmu/`)
-//! exports them with `export_fmi2_cs!`, so that tools linking several models (the packer) do not
+//! The C entry points are not here: each FMU's thin cdylib crate (`plant-fmu/`, `controller-fmu/`,
+//! `damper-fmu/`) exports them with `export_fmi2_cs!`, so that tools linking several models (the packer) do not
 //! get the same `fmi2*` symbol twice.
 
 pub mod controller;
 pub mod damper;
 pub mod damper_parameters;
 pub mod plant;
+pub mod selector;
+
+use fmi2_export::Unit;
 
 /// The coupled system of SPEC section 4, drawn for the FMUs' documentation pages (HTML `<pre>`).
 pub const CONNECTION_DIAGRAM: &str = r#"<h2>The coupled system (SPEC section 4)</h2>
@@ -30,37 +33,32 @@ pub const CONNECTION_DIAGRAM: &str = r#"<h2>The coupled system (SPEC section 4)<
 controller's v, set the plant's v, then doStep both from t_k to t_k + h (h = 1 ms).</p>
 "#;
 
-/// The SI units of `names` (exponents of kg, m, s, A), from one registry; panics on a name that is
-/// not in it (a programming error caught by every FMU's tests).
-pub fn units(names: &[&'static str]) -> Vec<fmi2_export::Unit> {
-    const REGISTRY: &[(&str, i32, i32, i32, i32)] = &[
-        ("m", 0, 1, 0, 0),
-        ("m/s", 0, 1, -1, 0),
-        ("m/s2", 0, 1, -2, 0),
-        ("kg", 1, 0, 0, 0),
-        ("N", 1, 1, -2, 0),
-        ("N/m", 1, 0, -2, 0),
-        ("N.s/m", 1, 0, -1, 0),
-        ("N.s/m2", 1, -1, -1, 0),
-        ("V", 1, 2, -3, -1),
-        ("N/V", 0, -1, 1, 1),
-        ("N/(m.V)", 0, -2, 1, 1),
-        ("N.s/(m.V)", 0, -2, 2, 1),
-        ("1/m2", 0, -2, 0, 0),
-        ("1/s", 0, 0, -1, 0),
-        ("Hz", 0, 0, -1, 0),
-        ("s4/m2", 0, -2, 4, 0),
-    ];
-    names
-        .iter()
-        .map(|n| {
-            let &(name, kg, m, s, a) = REGISTRY
-                .iter()
-                .find(|u| u.0 == *n)
-                .unwrap_or_else(|| panic!("unit {n} is not in the registry"));
-            fmi2_export::Unit { name, kg, m, s, a }
-        })
-        .collect()
+/// Every unit a variable of these FMUs may name, in SI base units (exponents of kg, m, s, A). A
+/// model description declares the ones its table uses, in this order.
+pub const UNITS: &[Unit] = &[
+    unit("m", 0, 1, 0, 0),
+    unit("m/s", 0, 1, -1, 0),
+    unit("m/s2", 0, 1, -2, 0),
+    unit("kg", 1, 0, 0, 0),
+    unit("N", 1, 1, -2, 0),
+    unit("N/m", 1, 0, -2, 0),
+    unit("N.s/m", 1, 0, -1, 0),
+    unit("N.s/m2", 1, -1, -1, 0),
+    unit("V", 1, 2, -3, -1),
+    unit("N/V", 0, -1, 1, 1),
+    unit("N/(m.V)", 0, -2, 1, 1),
+    unit("N.s/(m.V)", 0, -2, 2, 1),
+    unit("1/m2", 0, -2, 0, 0),
+    unit("1/s", 0, 0, -1, 0),
+    unit("Hz", 0, 0, -1, 0),
+    unit("s4/m2", 0, -2, 4, 0),
+    unit("s2/m2", 0, -2, 2, 0),
+    unit("1/N2", -2, -2, 4, 0),
+    unit("m/(N.s)", -1, 0, 1, 0),
+];
+
+const fn unit(name: &'static str, kg: i32, m: i32, s: i32, a: i32) -> Unit {
+    Unit { name, kg, m, s, a }
 }
 
 /// The structure description in an FMU's resources folder, or the built-in four-story model.

@@ -1,14 +1,14 @@
 //! The FMU `IsolatedStructure` (SPEC section 3): the N-story base-isolated shear building with
 //! an MR damper, as an FMI 2.0 Co-Simulation slave.
 //!
-//! This crate only joins [`semiactive::plant`] to [`fmi2_export`] through one variable table
+//! This module only joins [`semiactive::plant`] to [`fmi2_export`] through one variable table
 //! ([`variables::describe`]): the table generates modelDescription.xml and gives the value
 //! references the model reads and writes.
 
 pub mod docs;
 pub mod variables;
 
-use fmi2_export::{Logger, Model, ModelInfo, StepOutcome};
+use fmi2_export::{Logger, Model, ModelInfo, StepOutcome, Values};
 use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use std::path::Path;
@@ -21,191 +21,158 @@ pub const STRUCTURE_RESOURCE: &str = "structure.toml";
 #[derive(Clone)]
 pub struct IsolatedStructure {
     layout: Layout,
-    /// Set up at fmi2ExitInitializationMode.
-    running: Option<Running>,
 }
 
+/// The plant once initialized.
 #[derive(Clone)]
-struct Running {
+pub struct Running {
     plant: IsolatedPlant,
     outputs: PlantOutputs,
     scratch: Vec<f64>,
+}
+
+impl Running {
+    fn new(config: PlantConfig) -> Result<Running, String> {
+        let n = config.building.stories();
+        let plant = IsolatedPlant::new(config).map_err(|e| e.to_string())?;
+        Ok(Running {
+            outputs: PlantOutputs::zeros(n),
+            scratch: vec![0.0; plant.dim()],
+            plant,
+        })
+    }
 }
 
 impl IsolatedStructure {
     /// Description and model for a structure (used by the packaging tool and at instantiation).
     pub fn for_structure(structure: &StructureFile) -> (ModelInfo, Self) {
         let (info, layout) = variables::describe(structure);
-        (
-            info,
-            IsolatedStructure {
-                layout,
-                running: None,
-            },
-        )
+        (info, IsolatedStructure { layout })
     }
 
-    fn config(&self, v: &[f64]) -> Result<PlantConfig, String> {
+    fn config(&self, v: &Values) -> Result<PlantConfig, String> {
         let l = &self.layout;
-        let get = |vr: u32| v[vr as usize];
-        let building = ShearBuilding::new(
-            l.m.indices().map(|i| v[i]).collect(),
-            l.k.indices().map(|i| v[i]).collect(),
-            l.c.indices().map(|i| v[i]).collect(),
-        )
-        .map_err(|e| e.to_string())?;
-        let damper = l.damper.damper(
-            v,
-            get(l.damper_model) as i64,
-            "[0, 2] (0 none, 1 LuGre, 2 Bouc-Wen)",
-        )?;
+        let building = ShearBuilding::new(v[l.m].to_vec(), v[l.k].to_vec(), v[l.c].to_vec())
+            .map_err(|e| e.to_string())?;
+        let model = variables::damper_models().read(v, l.damper_model)?;
         let config = PlantConfig {
             building,
-            damper,
-            isolation_locked: get(l.isolation_locked) != 0.0,
-            v_max: get(l.damper.v_max),
-            rel_tol: get(l.damper.rel_tol),
-            abs_tol: get(l.damper.abs_tol),
+            damper: l.damper.damper(v, model),
+            isolation_locked: v[l.isolation_locked] != 0.0,
+            v_max: v[l.damper.v_max],
+            rel_tol: v[l.damper.rel_tol],
+            abs_tol: v[l.damper.abs_tol],
         };
         config.validate().map_err(|e| e.to_string())?;
         Ok(config)
     }
 
-    fn inputs(&self, v: &[f64]) -> PlantInputs {
+    fn inputs(&self, v: &Values) -> PlantInputs {
         let l = &self.layout;
         PlantInputs {
-            ag: v[l.ag as usize],
-            v: v[l.v as usize],
-            f_act: v[l.f_act as usize],
+            ag: v[l.ag],
+            v: v[l.v],
+            f_act: v[l.f_act],
         }
     }
 
-    fn write_outputs(&mut self, values: &mut [f64]) {
+    fn write_outputs(&self, r: &mut Running, values: &mut Values) {
         let inputs = self.inputs(values);
         let l = &self.layout;
-        let Some(r) = self.running.as_mut() else {
-            return;
-        };
         r.plant.outputs(&inputs, &mut r.outputs, &mut r.scratch);
         let o = &r.outputs;
-        for i in 0..o.x.len() {
-            values[l.x.index(i)] = o.x[i];
-            values[l.xd.index(i)] = o.xd[i];
-            values[l.a.index(i)] = o.a[i];
-            values[l.drift.index(i)] = o.drift[i];
-        }
-        values[l.f as usize] = o.f;
-        values[l.z as usize] = o.z;
-        values[l.base_shear as usize] = o.base_shear;
+        values[l.x].copy_from_slice(&o.x);
+        values[l.xd].copy_from_slice(&o.xd);
+        values[l.a].copy_from_slice(&o.a);
+        values[l.drift].copy_from_slice(&o.drift);
+        values[l.f] = o.f;
+        values[l.z] = o.z;
+        values[l.base_shear] = o.base_shear;
     }
 }
 
 impl Model for IsolatedStructure {
+    type Running = Running;
+
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
         let structure = crate::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
         Ok(Self::for_structure(&structure))
     }
 
     fn initialize(
-        &mut self,
-        values: &mut [f64],
+        &self,
+        values: &mut Values,
         _start_time: f64,
         log: &Logger,
-    ) -> Result<(), String> {
-        let config = self.config(values)?;
-        let n = config.building.stories();
-        let plant = IsolatedPlant::new(config).map_err(|e| e.to_string())?;
+    ) -> Result<Running, String> {
+        let mut r = Running::new(self.config(values)?)?;
+        let config = &r.plant.config;
         log.event(&format!(
-            "IsolatedStructure: {n} stories, damper {:?}, isolation {}, modal frequencies {:?} Hz",
-            plant.config.damper,
-            if plant.config.isolation_locked {
+            "IsolatedStructure: {} stories, damper {:?}, isolation {}, modal frequencies {:?} Hz",
+            config.building.stories(),
+            config.damper,
+            if config.isolation_locked {
                 "locked"
             } else {
                 "free"
             },
-            plant
-                .config
+            config
                 .building
                 .modal_frequencies_hz()
                 .iter()
                 .map(|f| (f * 1000.0).round() / 1000.0)
                 .collect::<Vec<_>>()
         ));
-        let dim = plant.dim();
-        self.running = Some(Running {
-            plant,
-            outputs: PlantOutputs::zeros(n),
-            scratch: vec![0.0; dim],
-        });
-        self.write_outputs(values);
-        Ok(())
+        self.write_outputs(&mut r, values);
+        Ok(r)
     }
 
-    fn do_step(&mut self, values: &mut [f64], _t: f64, h: f64, _log: &Logger) -> StepOutcome {
+    fn do_step(
+        &self,
+        r: &mut Running,
+        values: &mut Values,
+        _t: f64,
+        h: f64,
+        _log: &Logger,
+    ) -> StepOutcome {
         let inputs = self.inputs(values);
-        let Some(r) = self.running.as_mut() else {
-            return StepOutcome::Discard("the plant is not initialized".into());
-        };
         if let Err(e) = r.plant.step(&inputs, h) {
             return StepOutcome::Discard(format!(
                 "{e} (inputs ag = {:?}, v = {:?}, f_act = {:?})",
                 inputs.ag, inputs.v, inputs.f_act
             ));
         }
-        self.write_outputs(values);
+        self.write_outputs(r, values);
         StepOutcome::Done
     }
 
-    fn save_state(&self, out: &mut Vec<f64>) {
-        match &self.running {
-            None => out.push(0.0),
-            Some(r) => {
-                out.push(1.0);
-                out.push(r.plant.integrator_step());
-                out.extend_from_slice(r.plant.state());
-            }
-        }
+    /// [integrator step, plant state].
+    fn save_state(&self, r: &Running, out: &mut Vec<f64>) {
+        out.push(r.plant.integrator_step());
+        out.extend_from_slice(r.plant.state());
     }
 
-    fn restore_state(&mut self, values: &[f64], data: &[f64]) -> Result<(), String> {
-        match data.first().copied() {
-            Some(0.0) if data.len() == 1 => {
-                self.running = None;
-                Ok(())
-            }
-            Some(1.0) if data.len() >= 2 => {
-                // Rebuild the plant from the saved parameters unless this one already matches.
-                let config = self.config(values)?;
-                if self
-                    .running
-                    .as_ref()
-                    .is_none_or(|r| r.plant.config != config)
-                {
-                    let n = config.building.stories();
-                    let plant = IsolatedPlant::new(config).map_err(|e| e.to_string())?;
-                    let dim = plant.dim();
-                    self.running = Some(Running {
-                        plant,
-                        outputs: PlantOutputs::zeros(n),
-                        scratch: vec![0.0; dim],
-                    });
-                }
-                let r = self.running.as_mut().expect("set above");
-                if data.len() != 2 + r.plant.dim() {
-                    return Err(format!(
-                        "the FMU state's plant part has {} values, this plant needs {}",
-                        data.len(),
-                        2 + r.plant.dim()
-                    ));
-                }
-                r.plant.set_state(&data[2..])?;
-                r.plant.set_integrator_step(data[1]);
-                Ok(())
-            }
-            _ => Err(format!(
-                "the FMU state's plant part ({} values) is not one this FMU wrote",
-                data.len()
-            )),
+    fn restore_state(
+        &self,
+        current: Option<&Running>,
+        values: &Values,
+        data: &[f64],
+    ) -> Result<Running, String> {
+        // Rebuild the plant from the saved parameters unless the current one already matches.
+        let config = self.config(values)?;
+        let mut r = match current {
+            Some(r) if r.plant.config == config => r.clone(),
+            _ => Running::new(config)?,
+        };
+        if data.len() != 1 + r.plant.dim() {
+            return Err(format!(
+                "the FMU state's plant part has {} values, this plant needs {}",
+                data.len() + 1,
+                2 + r.plant.dim()
+            ));
         }
+        r.plant.set_state(&data[1..])?;
+        r.plant.set_integrator_step(data[0]);
+        Ok(r)
     }
 }

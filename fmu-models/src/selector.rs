@@ -1,0 +1,64 @@
+//! The FMU side of a selector enum ([`semiactive::choice::Selector`]): its EnumerationType, the
+//! variable that selects it and the check of that variable's value, all from the enum's one table
+//! (or the part of it an FMU accepts).
+
+use fmi2_export::{EnumerationType, Values, VariableTable, Vr};
+use semiactive::choice::{allowed_text, not_allowed, Choice, Selector};
+
+/// The items of `S` an FMU accepts, and the name and description of its EnumerationType.
+#[derive(Clone, Debug)]
+pub struct Selection<S: Selector> {
+    pub items: Vec<Choice<S>>,
+    pub type_name: &'static str,
+    pub type_description: &'static str,
+}
+
+impl<S: Selector> Selection<S> {
+    /// Every item of `S`.
+    pub fn all(type_name: &'static str, type_description: &'static str) -> Self {
+        Selection {
+            items: S::ITEMS.to_vec(),
+            type_name,
+            type_description,
+        }
+    }
+
+    /// Every item of `S` but `excluded`.
+    pub fn without(mut self, excluded: S) -> Self {
+        self.items.retain(|c| c.value != excluded);
+        self
+    }
+
+    pub fn enumeration_type(&self) -> EnumerationType {
+        EnumerationType {
+            name: self.type_name,
+            description: self.type_description,
+            items: self
+                .items
+                .iter()
+                .map(|c| (c.name, c.index, c.description))
+                .collect(),
+        }
+    }
+
+    /// The fixed parameter `S::VARIABLE` of this enumeration type, described as
+    /// "`what`: 0 none, 1 ..." from the items.
+    pub fn parameter(&self, t: &mut VariableTable, what: &str, start: S) -> Vr {
+        t.enum_parameter(
+            S::VARIABLE,
+            &self.enumeration_type(),
+            start.index(),
+            &format!("{what}: {}", allowed_text(&self.items)),
+        )
+    }
+
+    /// The item the parameter at `vr` selects, or an error naming the accepted items.
+    pub fn read(&self, values: &Values, vr: Vr) -> Result<S, String> {
+        let index = values[vr] as i64;
+        self.items
+            .iter()
+            .find(|c| i64::from(c.index) == index)
+            .map(|c| c.value)
+            .ok_or_else(|| not_allowed(S::VARIABLE, index, &self.items))
+    }
+}
