@@ -5,23 +5,10 @@
 
 use master::archive::check_archive;
 use master::cosim::Fmu;
+use project_data::packed_fmu;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use zip::write::SimpleFileOptions;
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn packed(name: &str) -> PathBuf {
-    let p = repo().join("target/fmu").join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo run --release -p packer` first",
-        p.display()
-    );
-    p
-}
 
 fn temp_dir(test: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("master-archive-{}-{test}", std::process::id()));
@@ -52,7 +39,7 @@ fn rewrite(src: &Path, dst: &Path, skip: Option<&str>, extra: &[(&str, &[u8])]) 
 #[test]
 fn zip_slip_entries_are_refused_naming_the_entry() {
     let dir = temp_dir("slip");
-    let real = packed("IsolatedStructure");
+    let real = packed_fmu("IsolatedStructure");
     for (k, (name, why)) in [
         ("../evil.txt", "\"..\" component"),
         ("/abs.txt", "absolute path"),
@@ -87,7 +74,7 @@ fn zip_slip_entries_are_refused_naming_the_entry() {
 #[test]
 fn a_broken_model_description_is_refused_naming_the_line() {
     let dir = temp_dir("xml");
-    let real = packed("MRDamperController");
+    let real = packed_fmu("MRDamperController");
     // The element opened on line 3 is closed by a mismatched tag on line 5.
     let broken = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<fmiModelDescription fmiVersion=\"2.0\">\n  <ModelVariables>\n    <ScalarVariable name=\"x\"/>\n  </ModelVariable>\n</fmiModelDescription>\n";
     let bad = dir.join("broken.fmu");
@@ -137,7 +124,7 @@ fn a_broken_model_description_is_refused_naming_the_line() {
 
 #[test]
 fn every_packed_fmu_passes_the_check() {
-    let dir = repo().join("target/fmu");
+    let dir = project_data::fmu_dir();
     let mut n = 0;
     for entry in std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}: run the packer first", dir.display()))

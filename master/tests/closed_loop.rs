@@ -3,27 +3,13 @@
 //! no NaN, bounded, and each law doing what it claims.
 
 use master::cosim::{standard_connections, ClosedLoop, Fmu, Value};
+use project_data::packed_fmu;
 use semiactive::excitation::{BandLimitedRandom, GroundMotion};
-use std::path::PathBuf;
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn fmu(name: &str) -> PathBuf {
-    let p = repo().join("target/fmu").join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo run --release -p packer` first",
-        p.display()
-    );
-    p
-}
 
 /// El Centro at 1 kHz; a failure in CI and a skip elsewhere when the record is missing.
 fn el_centro() -> Option<Vec<f64>> {
     let p = project_data::require(
-        project_data::el_centro_path(&repo()),
+        project_data::el_centro_path(&project_data::repo_root()),
         "the El Centro AT2 record",
         project_data::EL_CENTRO_HOW,
     )?;
@@ -44,8 +30,8 @@ struct Run {
 }
 
 fn closed_loop(force_law: i32, voltage_law: i32, ag: &[f64]) -> Run {
-    let mut plant = Fmu::load("plant", &fmu("IsolatedStructure")).unwrap();
-    let mut ctrl = Fmu::load("controller", &fmu("MRDamperController")).unwrap();
+    let mut plant = Fmu::load("plant", &packed_fmu("IsolatedStructure")).unwrap();
+    let mut ctrl = Fmu::load("controller", &packed_fmu("MRDamperController")).unwrap();
     plant
         .set_parameter("damperModel", Value::Integer(1))
         .unwrap();

@@ -7,6 +7,8 @@
 //! A test that needs one calls [`require`]: with `CI=true` a missing record is a failure that
 //! names it and says how to get it (no test passes by skipping in CI); elsewhere the test prints
 //! `SKIPPED` with the same instructions and returns.
+//!
+//! [`packed_fmu`] finds the FMUs the packer writes to target/fmu, for the tests that load them.
 
 use std::path::{Path, PathBuf};
 
@@ -67,6 +69,23 @@ pub fn require(found: Option<PathBuf>, what: &str, how: &str) -> Option<PathBuf>
             None
         }
     }
+}
+
+/// Where `cargo run --release -p packer` writes the packed FMUs.
+pub fn fmu_dir() -> PathBuf {
+    repo_root().join("target/fmu")
+}
+
+/// The packed `<name>.fmu` in [`fmu_dir`]; panics, saying how to make it, if it is missing (the
+/// FMUs are built by the project, so a missing one is never a skip).
+pub fn packed_fmu(name: &str) -> PathBuf {
+    let p = fmu_dir().join(format!("{name}.fmu"));
+    assert!(
+        p.exists(),
+        "{} is missing: run `cargo run --release -p packer` first",
+        p.display()
+    );
+    p
 }
 
 #[cfg(test)]

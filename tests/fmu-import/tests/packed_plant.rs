@@ -5,30 +5,16 @@
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
+use project_data::{packed_fmu, repo_root};
 use semiactive::damper::{Damper, LuGreParams};
 use semiactive::plant::{
     IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
 };
 use semiactive::structure::StructureFile;
-use std::path::PathBuf;
-
-fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn packed(name: &str) -> PathBuf {
-    let p = repo().join("target/fmu").join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo run --release -p packer` first",
-        p.display()
-    );
-    p
-}
 
 fn compare(fmu: &str, structure_file: &str, steps: usize) {
     let import: Fmi2Import =
-        fmi::import::from_path(packed(fmu)).expect("the fmi crate loads the FMU");
+        fmi::import::from_path(packed_fmu(fmu)).expect("the fmi crate loads the FMU");
     let md = import.model_description();
     assert_eq!(md.fmi_version, "2.0");
     let vr = |name: &str| {
@@ -40,7 +26,7 @@ fn compare(fmu: &str, structure_file: &str, steps: usize) {
             .value_reference
     };
     let structure =
-        StructureFile::parse(&std::fs::read_to_string(repo().join(structure_file)).unwrap())
+        StructureFile::parse(&std::fs::read_to_string(repo_root().join(structure_file)).unwrap())
             .unwrap();
     let n = structure.m.len();
     let names: Vec<String> = (1..=n)

@@ -1725,9 +1725,9 @@ pub fn campaign(fmus: &[Fmu], cfg: &Config) -> Report {
     report
 }
 
-/// The default FMU folder of this workspace.
+/// The default FMU folder of this workspace (where the packer writes).
 pub fn default_fmu_dir() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/fmu")
+    project_data::fmu_dir()
 }
 
 /// The FMUs fuzzed by default: the plant, the controller and the damper alone.
