@@ -30,7 +30,7 @@ pub struct FmuSpec {
 /// The plant FMU for a structure file.
 pub fn plant_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec, String> {
     let structure = StructureFile::parse(structure_toml)?;
-    let (info, _) = fmu_models::plant::IsolatedStructure::for_structure(&structure);
+    let (info, _) = fmu_models::plant::IsolatedStructureFmu::new(&structure);
     Ok(FmuSpec {
         file_stem: file_stem.to_string(),
         documentation: fmu_models::plant::docs::index_html(&info),
@@ -46,7 +46,7 @@ pub fn plant_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec, Stri
 /// The controller FMU for a structure file (its design model defaults).
 pub fn controller_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec, String> {
     let structure = StructureFile::parse(structure_toml)?;
-    let (info, _) = fmu_models::controller::MrDamperControllerFmu::for_structure(&structure);
+    let (info, _) = fmu_models::controller::MrDamperControllerFmu::new(&structure);
     Ok(FmuSpec {
         file_stem: file_stem.to_string(),
         documentation: fmu_models::controller::docs::index_html(&info),

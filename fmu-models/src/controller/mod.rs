@@ -30,7 +30,8 @@ pub struct MrDamperControllerFmu {
 }
 
 impl MrDamperControllerFmu {
-    pub fn for_structure(structure: &StructureFile) -> (ModelInfo, Self) {
+    /// Description and model for a structure (used by the packaging tool and at instantiation).
+    pub fn new(structure: &StructureFile) -> (ModelInfo, Self) {
         let (info, layout) = variables::describe(structure);
         (info, MrDamperControllerFmu { layout })
     }
@@ -127,7 +128,7 @@ impl Model for MrDamperControllerFmu {
 
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
         let structure = crate::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
-        Ok(Self::for_structure(&structure))
+        Ok(Self::new(&structure))
     }
 
     fn initialize(

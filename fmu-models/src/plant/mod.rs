@@ -19,7 +19,7 @@ pub const MODEL_IDENTIFIER: &str = "IsolatedStructure";
 pub const STRUCTURE_RESOURCE: &str = "structure.toml";
 
 #[derive(Clone)]
-pub struct IsolatedStructure {
+pub struct IsolatedStructureFmu {
     layout: Layout,
 }
 
@@ -43,11 +43,11 @@ impl Running {
     }
 }
 
-impl IsolatedStructure {
+impl IsolatedStructureFmu {
     /// Description and model for a structure (used by the packaging tool and at instantiation).
-    pub fn for_structure(structure: &StructureFile) -> (ModelInfo, Self) {
+    pub fn new(structure: &StructureFile) -> (ModelInfo, Self) {
         let (info, layout) = variables::describe(structure);
-        (info, IsolatedStructure { layout })
+        (info, IsolatedStructureFmu { layout })
     }
 
     fn config(&self, v: &Values) -> Result<PlantConfig, String> {
@@ -91,12 +91,12 @@ impl IsolatedStructure {
     }
 }
 
-impl Model for IsolatedStructure {
+impl Model for IsolatedStructureFmu {
     type Running = Running;
 
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
         let structure = crate::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
-        Ok(Self::for_structure(&structure))
+        Ok(Self::new(&structure))
     }
 
     fn initialize(

@@ -22,7 +22,7 @@ impl Drop for Plant {
 }
 
 pub fn guid_for(structure: &StructureFile) -> String {
-    fmi2_export::content_guid(&IsolatedStructure::for_structure(structure).0)
+    fmi2_export::content_guid(&IsolatedStructureFmu::new(structure).0)
 }
 
 /// Instantiate with `resources` (a folder holding structure.toml) or the built-in default.
@@ -51,7 +51,7 @@ pub fn try_instantiate(name: &str, resources: Option<&Path>, guid: &str) -> Opti
     (!c.is_null()).then(|| Plant {
         c,
         name: name.into(),
-        info: IsolatedStructure::for_structure(&structure).0,
+        info: IsolatedStructureFmu::new(&structure).0,
     })
 }
 
