@@ -60,12 +60,22 @@ pub fn in_ci() -> bool {
 /// the process's stderr directly, past the test harness's capture, so it shows in a quiet
 /// `cargo test` run too (scripts/test.sh lists such lines at the end).
 pub fn require(found: Option<PathBuf>, what: &str, how: &str) -> Option<PathBuf> {
+    require_in(found, what, how, in_ci(), &mut std::io::stderr())
+}
+
+/// [`require`] with the CI flag and the skip line's destination given.
+fn require_in(
+    found: Option<PathBuf>,
+    what: &str,
+    how: &str,
+    ci: bool,
+    skip_line: &mut dyn std::io::Write,
+) -> Option<PathBuf> {
     match found {
         Some(p) => Some(p),
-        None if in_ci() => panic!("{what} is missing, and in CI no test may skip: {how}"),
+        None if ci => panic!("{what} is missing, and in CI no test may skip: {how}"),
         None => {
-            use std::io::Write;
-            let _ = writeln!(std::io::stderr(), "SKIPPED: {what} is missing ({how})");
+            let _ = writeln!(skip_line, "SKIPPED: {what} is missing ({how})");
             None
         }
     }
@@ -94,24 +104,32 @@ mod tests {
 
     #[test]
     fn a_missing_record_is_a_failure_in_ci_and_a_skip_elsewhere() {
-        // One test, so that the CI variable is not changed under a parallel test.
-        let saved = std::env::var_os("CI");
-        std::env::set_var("CI", "true");
-        let ci = std::panic::catch_unwind(|| require(None, "the X record", "get X"));
-        std::env::set_var("CI", "false");
-        let local = require(None, "the X record", "get X");
-        match saved {
-            Some(v) => std::env::set_var("CI", v),
-            None => std::env::remove_var("CI"),
-        }
+        let mut sink = Vec::new();
+        let ci = std::panic::catch_unwind(|| {
+            require_in(None, "the X record", "get X", true, &mut Vec::new())
+        });
         let msg = ci.expect_err("a missing record must fail in CI");
         let msg = msg.downcast_ref::<String>().unwrap();
         assert!(
             msg.contains("the X record") && msg.contains("get X"),
             "{msg}"
         );
-        assert_eq!(local, None);
+
+        assert_eq!(
+            require_in(None, "the X record", "get X", false, &mut sink),
+            None
+        );
+        assert_eq!(
+            String::from_utf8(sink).unwrap(),
+            "SKIPPED: the X record is missing (get X)\n"
+        );
+
         let here = PathBuf::from("/x");
-        assert_eq!(require(Some(here.clone()), "x", "y"), Some(here));
+        let mut quiet = Vec::new();
+        assert_eq!(
+            require_in(Some(here.clone()), "x", "y", true, &mut quiet),
+            Some(here)
+        );
+        assert!(quiet.is_empty());
     }
 }
