@@ -9,6 +9,7 @@
 //! project is for import FMI 2.0, so the 2.0 plumbing is written here.
 
 pub mod description;
+mod export;
 pub mod ffi;
 pub mod instance;
 mod layout;
