@@ -14,16 +14,17 @@ layout! {
         gain: Vr = t.parameter("gain", None, 2.0, (Some(0.0), Some(100.0)), "Gain; must be > 0"),
         // The general form of a declaration, here a tunable Integer.
         count: Vr = t.push(Variable {
-            name: "count".into(),
-            description: "An integer".into(),
-            causality: Causality::Parameter,
-            variability: Variability::Tunable,
-            initial: Some(Initial::Exact),
-            var_type: VarType::Integer,
             start: Some(3.0),
             min: Some(0.0),
             max: Some(10.0),
-            dependencies: None,
+            ..Variable::new(
+                "count",
+                "An integer",
+                Causality::Parameter,
+                Variability::Tunable,
+                Some(Initial::Exact),
+                VarType::Integer,
+            )
         }),
         flag: Vr = t.boolean_parameter("flag", true, "A flag"),
         u: Vr = t.input(

@@ -76,6 +76,29 @@ pub struct Variable {
 }
 
 impl Variable {
+    /// A variable without start value, range or dependencies.
+    pub fn new(
+        name: &str,
+        description: &str,
+        causality: Causality,
+        variability: Variability,
+        initial: Option<Initial>,
+        var_type: VarType,
+    ) -> Variable {
+        Variable {
+            name: name.to_string(),
+            description: description.to_string(),
+            causality,
+            variability,
+            initial,
+            var_type,
+            start: None,
+            min: None,
+            max: None,
+            dependencies: None,
+        }
+    }
+
     /// The start value held by a new instance (0 where none is declared).
     pub fn initial_value(&self) -> f64 {
         self.start.unwrap_or(0.0)
@@ -341,16 +364,17 @@ impl VariableTable {
         description: &str,
     ) -> Vr {
         self.push(Variable {
-            name: name.to_string(),
-            description: description.to_string(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            var_type: VarType::Real { unit },
             start: Some(start),
             min: range.0,
             max: range.1,
-            dependencies: None,
+            ..Variable::new(
+                name,
+                description,
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                VarType::Real { unit },
+            )
         })
     }
 
@@ -377,16 +401,15 @@ impl VariableTable {
     /// A Boolean fixed parameter.
     pub fn boolean_parameter(&mut self, name: &str, start: bool, description: &str) -> Vr {
         self.push(Variable {
-            name: name.to_string(),
-            description: description.to_string(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            var_type: VarType::Boolean,
             start: Some(if start { 1.0 } else { 0.0 }),
-            min: None,
-            max: None,
-            dependencies: None,
+            ..Variable::new(
+                name,
+                description,
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                VarType::Boolean,
+            )
         })
     }
 
@@ -401,16 +424,17 @@ impl VariableTable {
         let lo = ty.items.iter().map(|i| i.1).min().unwrap_or(0);
         let hi = ty.items.iter().map(|i| i.1).max().unwrap_or(0);
         self.push(Variable {
-            name: name.to_string(),
-            description: description.to_string(),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Exact),
-            var_type: VarType::Enumeration { type_name: ty.name },
             start: Some(start as f64),
             min: Some(lo as f64),
             max: Some(hi as f64),
-            dependencies: None,
+            ..Variable::new(
+                name,
+                description,
+                Causality::Parameter,
+                Variability::Fixed,
+                Some(Initial::Exact),
+                VarType::Enumeration { type_name: ty.name },
+            )
         })
     }
 
@@ -424,16 +448,17 @@ impl VariableTable {
         description: &str,
     ) -> Vr {
         self.push(Variable {
-            name: name.to_string(),
-            description: description.to_string(),
-            causality: Causality::Input,
-            variability: Variability::Continuous,
-            initial: None,
-            var_type: VarType::Real { unit },
             start: Some(start),
             min: range.0,
             max: range.1,
-            dependencies: None,
+            ..Variable::new(
+                name,
+                description,
+                Causality::Input,
+                Variability::Continuous,
+                None,
+                VarType::Real { unit },
+            )
         })
     }
 
@@ -460,16 +485,15 @@ impl VariableTable {
         description: &str,
     ) -> Vr {
         self.push(Variable {
-            name: name.to_string(),
-            description: description.to_string(),
-            causality: Causality::Output,
-            variability: Variability::Continuous,
-            initial: Some(Initial::Calculated),
-            var_type: VarType::Real { unit },
-            start: None,
-            min: None,
-            max: None,
             dependencies: Some(dependencies.to_vec()),
+            ..Variable::new(
+                name,
+                description,
+                Causality::Output,
+                Variability::Continuous,
+                Some(Initial::Calculated),
+                VarType::Real { unit },
+            )
         })
     }
 
@@ -494,18 +518,14 @@ impl VariableTable {
         unit: Option<&'static str>,
         description: &str,
     ) -> Vr {
-        self.push(Variable {
-            name: name.to_string(),
-            description: description.to_string(),
-            causality: Causality::CalculatedParameter,
-            variability: Variability::Fixed,
-            initial: Some(Initial::Calculated),
-            var_type: VarType::Real { unit },
-            start: None,
-            min: None,
-            max: None,
-            dependencies: None,
-        })
+        self.push(Variable::new(
+            name,
+            description,
+            Causality::CalculatedParameter,
+            Variability::Fixed,
+            Some(Initial::Calculated),
+            VarType::Real { unit },
+        ))
     }
 
     /// The start values of every variable, in value-reference order.
