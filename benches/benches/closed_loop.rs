@@ -12,8 +12,8 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use fmi::schema::fmi2::Causality;
 use master::cosim::{standard_connections, Fmu, Value};
 use semiactive::controller::{ControllerInputs, ControllerOutputs, ForceLaw};
-use semiactive::inverse::VoltageLaw;
 use semiactive::plant::{PlantInputs, PlantOutputs};
+use semiactive::voltage::VoltageLaw;
 use std::hint::black_box;
 
 const H: f64 = 1e-3;

@@ -5,7 +5,7 @@
 use benches::{controller, excitation, four_story, recorded_samples};
 use criterion::{criterion_group, criterion_main, Criterion};
 use semiactive::controller::{ControllerOutputs, ForceLaw};
-use semiactive::inverse::VoltageLaw;
+use semiactive::voltage::VoltageLaw;
 use std::hint::black_box;
 
 fn controller_step(c: &mut Criterion) {

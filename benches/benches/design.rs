@@ -3,7 +3,8 @@
 
 use benches::building;
 use criterion::{criterion_group, criterion_main, Criterion};
-use semiactive::hinf::{HinfDesign, HinfWeights, LqrDesign, LqrWeights};
+use semiactive::hinf::{HinfDesign, HinfWeights};
+use semiactive::lqr::{LqrDesign, LqrWeights};
 use std::hint::black_box;
 
 fn design(c: &mut Criterion) {

@@ -5,11 +5,11 @@
 use semiactive::controller::{ControllerConfig, ControllerInputs, ForceLaw, MrDamperController};
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
-use semiactive::inverse::VoltageLaw;
 use semiactive::plant::{
     IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
 };
 use semiactive::structure::{ShearBuilding, StructureFile};
+use semiactive::voltage::VoltageLaw;
 use std::path::PathBuf;
 
 /// The repository root (benches run with the package directory as working directory).

@@ -18,7 +18,8 @@
 use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
-use semiactive::hinf::{HinfDesign, HinfWeights, LqrDesign, LqrWeights};
+use semiactive::hinf::{DesiredDamping, HinfDesign, HinfWeights};
+use semiactive::lqr::{LqrDesign, LqrWeights};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use std::fmt::Write;
 use std::process::ExitCode;
@@ -177,7 +178,7 @@ fn run() -> Result<String, String> {
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let _ = writeln!(w, "  \"wc_rad_s\": {},", num(p.wc));
+    let _ = writeln!(w, "  \"wc_rad_s\": {},", num(p.wc_rad_s));
     let _ = writeln!(w, "  \"A\": {},", mat_json(&p.a));
     let _ = writeln!(w, "  \"b1\": {},", dvec_json(&p.b1));
     let _ = writeln!(w, "  \"C11\": {},", mat_json(&p.c11));
@@ -224,8 +225,10 @@ fn run() -> Result<String, String> {
     let _ = writeln!(w, "  \"h\": {},", num(filter.h));
     let _ = writeln!(w, "  \"samples\": [");
     for (i, xs) in states.iter().enumerate() {
-        let (c_d, f_d) = law.desired_damping(xs);
-        let (c_d2, _) = law.desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..]);
+        let DesiredDamping { c_d, f_d } = law.desired_damping(xs);
+        let c_d2 = law
+            .desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..])
+            .c_d;
         assert_eq!(c_d, c_d2);
         let f_lqr = lqr_law.desired_force(&xs[..2 * n]);
         let mut xw = xs[2 * n..].to_vec();

@@ -90,7 +90,7 @@ mod tests {
     use super::*;
     use crate::controller::ForceLaw;
     use crate::damper::DamperModel;
-    use crate::inverse::VoltageLaw;
+    use crate::voltage::VoltageLaw;
 
     fn table_is_one_to_one<T: Selector + std::fmt::Debug>() {
         for (i, c) in T::ITEMS.iter().enumerate() {

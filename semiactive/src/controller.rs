@@ -7,14 +7,13 @@
 //! held. Neither allocates.
 
 use crate::choice::{Choice, Selector};
-use crate::hinf::{
-    BilinearHinfLaw, HinfDesign, HinfError, HinfWeights, LqrDesign, LqrLaw, LqrWeights,
-    WeightFilter,
-};
+use crate::design_model::DesignError;
+use crate::hinf::{BilinearHinfLaw, DesiredDamping, HinfDesign, HinfWeights, WeightFilter};
 use crate::identification::{IdentifierConfig, NUM_PARAMS};
-use crate::inverse::{VoltageController, VoltageLaw, VoltageLawConfig, CONTROLLER_STATE_LEN};
+use crate::lqr::{LqrDesign, LqrLaw, LqrWeights};
 use crate::params::InvalidParameter;
 use crate::structure::ShearBuilding;
+use crate::voltage::{VoltageController, VoltageLaw, VoltageLawConfig, VOLTAGE_STATE_LEN};
 use std::fmt;
 
 /// Which force law (the controller FMU's `forceLaw`, see [`ForceLaw::ITEMS`]).
@@ -86,7 +85,7 @@ impl Default for ControllerConfig {
 #[derive(Clone, Debug, PartialEq)]
 pub enum ControllerError {
     Parameter(InvalidParameter),
-    Design(HinfError),
+    Design(DesignError),
 }
 
 impl fmt::Display for ControllerError {
@@ -106,10 +105,10 @@ impl From<InvalidParameter> for ControllerError {
     }
 }
 
-impl From<HinfError> for ControllerError {
-    fn from(e: HinfError) -> Self {
+impl From<DesignError> for ControllerError {
+    fn from(e: DesignError) -> Self {
         match e {
-            HinfError::Parameter(p) => ControllerError::Parameter(p),
+            DesignError::Parameter(p) => ControllerError::Parameter(p),
             e => ControllerError::Design(e),
         }
     }
@@ -154,16 +153,35 @@ pub struct DesignSummary {
 }
 
 /// Length of [`MrDamperController::state`] beyond the filter states: voltage-law state + v_prev.
-const FIXED_STATE: usize = CONTROLLER_STATE_LEN + 1;
+const FIXED_STATE: usize = VOLTAGE_STATE_LEN + 1;
+
+/// The selected force law with what it needs at run time.
+#[derive(Clone, Debug)]
+enum ForceLawState {
+    None,
+    Hinf {
+        law: BilinearHinfLaw,
+        filter: WeightFilter,
+        /// W1 filter state.
+        x_w: Vec<f64>,
+    },
+    Lqr(LqrLaw),
+}
+
+impl ForceLawState {
+    fn filter_state(&self) -> &[f64] {
+        match self {
+            ForceLawState::Hinf { x_w, .. } => x_w,
+            _ => &[],
+        }
+    }
+}
 
 #[derive(Clone, Debug)]
 pub struct MrDamperController {
     config: ControllerConfig,
     summary: DesignSummary,
-    hinf: Option<(BilinearHinfLaw, WeightFilter)>,
-    lqr: Option<LqrLaw>,
-    /// W1 filter state x_w.
-    x_w: Vec<f64>,
+    force_law: ForceLawState,
     voltage: VoltageController,
     /// The command of the last sample: the voltage that acted while the next f_meas built up.
     v_prev: f64,
@@ -177,9 +195,8 @@ impl MrDamperController {
         config.lqr.validate()?;
         let voltage = VoltageController::new(config.voltage, config.identifier.clone())?;
         let mut summary = DesignSummary::default();
-        let (mut hinf, mut lqr) = (None, None);
-        match config.force_law {
-            ForceLaw::None => {}
+        let force_law = match config.force_law {
+            ForceLaw::None => ForceLawState::None,
             ForceLaw::BilinearHinf => {
                 let d = HinfDesign::new(&config.design_model, &config.hinf)?;
                 summary = DesignSummary {
@@ -187,21 +204,24 @@ impl MrDamperController {
                     gamma_used: d.gamma,
                     riccati_residual: d.riccati.residual_normalized,
                 };
-                hinf = Some((d.law(), d.weight_filter(1e-3)?));
+                // The step is reset to the communication step at every advance.
+                let filter = d.weight_filter(1e-3)?;
+                ForceLawState::Hinf {
+                    law: d.law(),
+                    x_w: vec![0.0; filter.states()],
+                    filter,
+                }
             }
             ForceLaw::Lqr => {
                 let d = LqrDesign::new(&config.design_model, &config.lqr)?;
                 summary.riccati_residual = d.riccati.residual_normalized;
-                lqr = Some(d.law());
+                ForceLawState::Lqr(d.law())
             }
-        }
-        let filter_states = hinf.as_ref().map_or(0, |(_, f)| f.states());
+        };
         Ok(MrDamperController {
             config,
             summary,
-            hinf,
-            lqr,
-            x_w: vec![0.0; filter_states],
+            force_law,
             voltage,
             v_prev: 0.0,
         })
@@ -219,17 +239,18 @@ impl MrDamperController {
         self.config.design_model.stories()
     }
 
-    /// (c_d, f_d) at these inputs.
-    fn desired(&self, u: &ControllerInputs) -> (f64, f64) {
-        match (&self.hinf, &self.lqr) {
-            (Some((law, _)), _) => law.desired_damping_parts(u.x, u.xd, &self.x_w),
-            (_, Some(law)) => {
+    /// c_d and f_d at these inputs.
+    fn desired(&self, u: &ControllerInputs) -> DesiredDamping {
+        match &self.force_law {
+            ForceLawState::None => DesiredDamping::default(),
+            ForceLawState::Hinf { law, x_w, .. } => law.desired_damping_parts(u.x, u.xd, x_w),
+            ForceLawState::Lqr(law) => {
                 let f_d = law.desired_force_parts(u.x, u.xd);
                 let xd1 = u.xd[0];
                 // An equivalent damping for the record; 0 where x1' = 0.
-                (if xd1 != 0.0 { f_d / xd1 } else { 0.0 }, f_d)
+                let c_d = if xd1 != 0.0 { f_d / xd1 } else { 0.0 };
+                DesiredDamping { c_d, f_d }
             }
-            _ => (0.0, 0.0),
         }
     }
 
@@ -243,7 +264,7 @@ impl MrDamperController {
 
     /// All outputs at a sample, from that sample's inputs.
     pub fn outputs(&self, u: &ControllerInputs, out: &mut ControllerOutputs) {
-        let (c_d, f_d) = self.desired(u);
+        let DesiredDamping { c_d, f_d } = self.desired(u);
         let xd1 = u.xd[0];
         let v_act = self.v_acting(u);
         let id = self.voltage.identifier();
@@ -267,9 +288,9 @@ impl MrDamperController {
     /// this sample (what the plant applies over the step).
     pub fn advance(&mut self, u: &ControllerInputs, v_command: f64, h: f64) {
         let v_act = self.v_acting(u);
-        if let Some((_, filter)) = self.hinf.as_mut() {
+        if let ForceLawState::Hinf { filter, x_w, .. } = &mut self.force_law {
             filter.set_step(h);
-            filter.step_parts(u.x, u.xd, &mut self.x_w);
+            filter.step_parts(u.x, u.xd, x_w);
         }
         self.voltage.update(u.xd[0], v_act, u.f_meas, h);
         self.v_prev = v_command;
@@ -277,20 +298,22 @@ impl MrDamperController {
 
     /// Back to the state after [`MrDamperController::new`].
     pub fn reset(&mut self) {
-        self.x_w.iter_mut().for_each(|x| *x = 0.0);
+        if let ForceLawState::Hinf { x_w, .. } = &mut self.force_law {
+            x_w.iter_mut().for_each(|x| *x = 0.0);
+        }
         self.voltage.reset();
         self.v_prev = 0.0;
     }
 
     /// The internal state as a flat vector: [x_w, voltage-law state, v_prev].
     pub fn state(&self, out: &mut Vec<f64>) {
-        out.extend_from_slice(&self.x_w);
+        out.extend_from_slice(self.force_law.filter_state());
         out.extend_from_slice(&self.voltage.state());
         out.push(self.v_prev);
     }
 
     pub fn state_len(&self) -> usize {
-        self.x_w.len() + FIXED_STATE
+        self.force_law.filter_state().len() + FIXED_STATE
     }
 
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
@@ -304,12 +327,14 @@ impl MrDamperController {
         if s.iter().any(|v| !v.is_finite()) {
             return Err("controller state holds a NaN or infinite value".into());
         }
-        let nw = self.x_w.len();
+        let nw = self.force_law.filter_state().len();
         self.voltage
-            .set_state(&s[nw..nw + CONTROLLER_STATE_LEN])
+            .set_state(&s[nw..nw + VOLTAGE_STATE_LEN])
             .map_err(|e| e.to_string())?;
-        self.x_w.copy_from_slice(&s[..nw]);
-        self.v_prev = s[nw + CONTROLLER_STATE_LEN];
+        if let ForceLawState::Hinf { x_w, .. } = &mut self.force_law {
+            x_w.copy_from_slice(&s[..nw]);
+        }
+        self.v_prev = s[nw + VOLTAGE_STATE_LEN];
         Ok(())
     }
 

@@ -1,4 +1,5 @@
-//! Bilinear H-infinity and LQR force laws (paper section IV.A; SPEC section 2.1).
+//! The bilinear H-infinity force law (paper section IV.A; SPEC section 2.1). The LQR law the
+//! paper compares with is in [`crate::lqr`]; both start from [`crate::design_model`].
 //!
 //! # Generalized plant (paper eqs. 20-24, SPEC 2.1)
 //!
@@ -49,22 +50,6 @@
 //! (1/a^2 = 1 + m0 |C11 x_s|^2 from eq. 30; W2 = rho puts 1/rho^2 in front.) [`BilinearHinfLaw`]
 //! evaluates it without allocating; [`WeightFilter`] advances x_w exactly over a sample step.
 //!
-//! # LQR (SPEC 2, "linear control")
-//!
-//! For the plant with force input `x_p' = A_p x_p + b_f f`, b_f = -(1/m1) e_{N+1} (G = -e_1 of
-//! eq. 1), [`LqrDesign`] minimizes
-//!
-//! ```text
-//! J = integral( qAccel sum_{i=1..N} a_i^2 + qDrift sum_{i=1..N} (x_i - x_{i-1})^2
-//!               + qVel sum_{i=1..N} x_i'^2 + rForce f^2 ) dt
-//! ```
-//!
-//! with a = C_a x_p + d_a f the absolute accelerations of all floors (C_a = [-M^-1 K, -M^-1 C],
-//! d_a = -e_1/m1: floor 1's acceleration includes the damper force, giving a cross term). In
-//! standard form: Q = qAccel C_a^T C_a + qDrift diag(D^T D, 0) + qVel diag(0, I), S = qAccel C_a^T
-//! d_a, R = rForce + qAccel/m1^2, and K = R^-1 (b_f^T X + S^T), f_d = -K x_p with X the
-//! stabilizing solution of A^T X + X A - (X b_f + S) R^-1 (b_f^T X + S^T) + Q = 0.
-//!
 //! # Defaults (and why)
 //!
 //! - `rho` = 0.1, from the tuning study (`cosim tune`, docs/tuning.md). With the paper's rho = 1
@@ -78,83 +63,13 @@
 //! - `wc` = 20 Hz (paper IV.D), `gammaFactor` = 1.2 (clearly above gamma_min, where P is well
 //!   conditioned, yet close enough to keep the H-infinity character), `gamma` = 0 (automatic),
 //!   `epsRel` = 1e-6 (see above).
-//! - LQR: `qAccel` = 1, `qDrift` = 0, `qVel` = 0, `rForce` = 0.1 (from the tuning study: the
-//!   lowest mean floor acceleration of cases (f) and (g) among 1e-3, 1e-2, 0.1): weight the absolute
-//!   accelerations of all floors (the clipped-optimal design of Dyke et al. 1996 weights
-//!   accelerations too); no state regularization is needed because A_p is Hurwitz (so the CARE
-//!   has a stabilizing solution for any Q >= 0). With rForce = 1e-3 the LQR force along the same
-//!   uncontrolled response is about 4 N RMS / 14 N peak (4-story), within the damper's range.
 
-pub mod linalg;
-
-pub use linalg::{hinf_norm, solve_lyapunov, solve_riccati, NormResult, RiccatiSolution};
-
+use crate::design_model::{state_matrix, DesignError};
+use crate::linalg::{self, hinf_norm, solve_riccati, NormResult, RiccatiSolution};
 use crate::params::{non_negative, positive, InvalidParameter};
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
-use std::fmt;
-
-/// Errors of the designs: invalid parameters, unstable design model, gamma too small, numerics.
-#[derive(Clone, Debug, PartialEq)]
-pub enum HinfError {
-    /// A weight or parameter outside its range (names the parameter, value and range).
-    Parameter(InvalidParameter),
-    /// A matrix that must be Hurwitz is not (e.g. the design model has an undamped mode).
-    NotHurwitz {
-        what: &'static str,
-        max_real_part: f64,
-        spectral_radius: f64,
-    },
-    /// The requested gamma does not exceed gamma_min: no stabilizing P exists.
-    GammaTooSmall { gamma: f64, gamma_min: f64 },
-    /// An iterative solver failed.
-    NoConvergence {
-        what: &'static str,
-        iterations: usize,
-        residual: f64,
-    },
-}
-
-impl fmt::Display for HinfError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            HinfError::Parameter(p) => write!(f, "{p}"),
-            HinfError::NotHurwitz {
-                what,
-                max_real_part,
-                spectral_radius,
-            } => write!(
-                f,
-                "{what} is not Hurwitz: its largest eigenvalue real part is {max_real_part:e} \
-                 (spectral radius {spectral_radius:e}); the design model must be asymptotically \
-                 stable (m > 0, k > 0 and enough damping c > 0 that no mode is undamped)"
-            ),
-            HinfError::GammaTooSmall { gamma, gamma_min } => write!(
-                f,
-                "gamma = {gamma} must exceed gamma_min = {gamma_min} (the H-infinity norm of \
-                 C_eps (sI - A)^-1 b1): no stabilizing Riccati solution exists; use gamma = 0 \
-                 (automatic: gammaFactor * gamma_min) or a larger gamma"
-            ),
-            HinfError::NoConvergence {
-                what,
-                iterations,
-                residual,
-            } => write!(
-                f,
-                "{what}: failed after {iterations} iterations (relative residual {residual:e})"
-            ),
-        }
-    }
-}
-
-impl std::error::Error for HinfError {}
-
-impl From<InvalidParameter> for HinfError {
-    fn from(p: InvalidParameter) -> Self {
-        HinfError::Parameter(p)
-    }
-}
 
 /// Weights and design options of the bilinear H-infinity law. Field docs give the FMU
 /// parameter names (SPEC 3).
@@ -223,7 +138,7 @@ pub struct GeneralizedPlant {
     /// 1-based floor numbers whose absolute accelerations form y_p: 2..N, or `[1]` for N = 1.
     pub weighted_floors: Vec<usize>,
     /// Cutoff of W1 [rad/s].
-    pub wc: f64,
+    pub wc_rad_s: f64,
     /// A_p (2N x 2N).
     pub a_p: DMatrix<f64>,
     /// b_p1 = [0; -1] (2N).
@@ -245,29 +160,18 @@ pub struct GeneralizedPlant {
 
 impl GeneralizedPlant {
     /// Builds the plant; `wc_hz` is the W1 cutoff in Hz.
-    pub fn new(building: &ShearBuilding, wc_hz: f64) -> Result<Self, HinfError> {
+    pub fn new(building: &ShearBuilding, wc_hz: f64) -> Result<Self, DesignError> {
         building.validate()?;
         positive("wc", wc_hz)?;
         let n = building.stories();
-        let wc = 2.0 * PI * wc_hz;
-        let minv: Vec<f64> = building.m.iter().map(|m| 1.0 / m).collect();
-        let k = building.stiffness_matrix();
-        let c = building.damping_matrix();
-        // A_p = [[0, I], [-M^-1 K, -M^-1 C]]
-        let mut a_p = DMatrix::zeros(2 * n, 2 * n);
-        for i in 0..n {
-            a_p[(i, n + i)] = 1.0;
-            for j in 0..n {
-                a_p[(n + i, j)] = -minv[i] * k[(i, j)];
-                a_p[(n + i, n + j)] = -minv[i] * c[(i, j)];
-            }
-        }
+        let wc_rad_s = 2.0 * PI * wc_hz;
+        let a_p = state_matrix(building);
         let b_p1 = DVector::from_fn(2 * n, |i, _| if i >= n { -1.0 } else { 0.0 });
         let weighted_floors: Vec<usize> = if n == 1 { vec![1] } else { (2..=n).collect() };
         let nw = weighted_floors.len();
         let c_p = DMatrix::from_fn(nw, 2 * n, |r, j| a_p[(n + weighted_floors[r] - 1, j)]);
-        let a_w = DMatrix::identity(nw, nw) * (-wc);
-        let b_w = DMatrix::identity(nw, nw) * wc;
+        let a_w = DMatrix::identity(nw, nw) * (-wc_rad_s);
+        let b_w = DMatrix::identity(nw, nw) * wc_rad_s;
         let c_w = DMatrix::identity(nw, nw);
         let d_w = DMatrix::zeros(nw, nw);
         let ns = 2 * n + nw;
@@ -285,7 +189,7 @@ impl GeneralizedPlant {
             stories: n,
             m1: building.m[0],
             weighted_floors,
-            wc,
+            wc_rad_s,
             a_p,
             b_p1,
             c_p,
@@ -315,7 +219,7 @@ impl GeneralizedPlant {
     }
 
     /// Index of x1' in x_s (0-based N).
-    pub fn v1_index(&self) -> usize {
+    pub fn xd1_index(&self) -> usize {
         self.stories
     }
 
@@ -389,7 +293,7 @@ impl HinfDesign {
     /// Validates the weights, builds the generalized plant, computes gamma_min, chooses gamma
     /// and solves eq. (25). Errors: invalid parameter, A not Hurwitz (with the numbers),
     /// gamma <= gamma_min (with both), solver failure (with iterations and residual).
-    pub fn new(building: &ShearBuilding, weights: &HinfWeights) -> Result<Self, HinfError> {
+    pub fn new(building: &ShearBuilding, weights: &HinfWeights) -> Result<Self, DesignError> {
         weights.validate()?;
         let plant = GeneralizedPlant::new(building, weights.wc_hz)?;
         linalg::require_hurwitz(&plant.a, "A of the generalized plant (design model + W1)")?;
@@ -404,7 +308,7 @@ impl HinfDesign {
         };
         // The norm is known to +-1e-10 relative; a gamma inside that bracket is "at" gamma_min.
         if gamma.is_nan() || gamma <= norm.upper {
-            return Err(HinfError::GammaTooSmall { gamma, gamma_min });
+            return Err(DesignError::GammaTooSmall { gamma, gamma_min });
         }
         let riccati = solve_riccati(&plant.a, &plant.r(gamma), &plant.q(eps))?;
         Ok(HinfDesign {
@@ -445,6 +349,15 @@ impl HinfDesign {
     }
 }
 
+/// What the bilinear law asks of the damper at one state: f_d = c_d x1'.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct DesiredDamping {
+    /// Desired damping coefficient c_d [N s/m].
+    pub c_d: f64,
+    /// Desired force f_d [N].
+    pub f_d: f64,
+}
+
 /// Eq. (27) with (29)-(30), precomputed for evaluation without heap allocation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BilinearHinfLaw {
@@ -463,12 +376,12 @@ pub struct BilinearHinfLaw {
 impl BilinearHinfLaw {
     pub fn new(plant: &GeneralizedPlant, p: &DMatrix<f64>, rho: f64, m0: f64) -> Self {
         let n = plant.states();
-        let v1 = plant.v1_index();
+        let xd1 = plant.xd1_index();
         let rows = plant.c11.nrows();
         BilinearHinfLaw {
             stories: plant.stories,
             states: n,
-            p_row: (0..n).map(|j| p[(v1, j)]).collect(),
+            p_row: (0..n).map(|j| p[(xd1, j)]).collect(),
             c11: (0..rows * n).map(|k| plant.c11[(k / n, k % n)]).collect(),
             c11_rows: rows,
             gain: 1.0 / (rho * rho * plant.m1),
@@ -482,9 +395,9 @@ impl BilinearHinfLaw {
     }
 
     #[inline]
-    fn eval(&self, x: impl Fn(usize) -> f64) -> (f64, f64) {
+    fn eval(&self, x: impl Fn(usize) -> f64) -> DesiredDamping {
         let n = self.states;
-        let v1 = x(self.stories);
+        let xd1 = x(self.stories);
         let mut px = 0.0;
         for j in 0..n {
             px += self.p_row[j] * x(j);
@@ -503,20 +416,23 @@ impl BilinearHinfLaw {
             }
         }
         // c_d = -(1/rho^2)(1 + m0 |C11 x_s|^2) b2^T P x_s,  b2^T P x_s = -(x1'/m1)(P x_s)_{N+1}
-        let c_d = self.gain * (1.0 + self.m0 * z2) * v1 * px;
-        (c_d, c_d * v1)
+        let c_d = self.gain * (1.0 + self.m0 * z2) * xd1 * px;
+        DesiredDamping {
+            c_d,
+            f_d: c_d * xd1,
+        }
     }
 
-    /// `(c_d [N s/m], f_d [N])` for the generalized state x_s = [x; x'; x_w].
+    /// c_d and f_d for the generalized state x_s = [x; x'; x_w].
     #[inline]
-    pub fn desired_damping(&self, x_s: &[f64]) -> (f64, f64) {
+    pub fn desired_damping(&self, x_s: &[f64]) -> DesiredDamping {
         assert_eq!(x_s.len(), self.states, "x_s has the wrong length");
         self.eval(|j| x_s[j])
     }
 
     /// Same, with x_s given in its parts x (N), x' (N) and x_w (N_w).
     #[inline]
-    pub fn desired_damping_parts(&self, x: &[f64], xd: &[f64], x_w: &[f64]) -> (f64, f64) {
+    pub fn desired_damping_parts(&self, x: &[f64], xd: &[f64], x_w: &[f64]) -> DesiredDamping {
         let n = self.stories;
         assert!(
             x.len() == n && xd.len() == n && x_w.len() == self.states - 2 * n,
@@ -543,8 +459,7 @@ pub struct WeightFilter {
     /// C_p row-major (rows x 2N).
     c_p: Vec<f64>,
     decay: f64,
-    /// Cutoff [rad/s].
-    wc: f64,
+    wc_rad_s: f64,
     /// Sample step [s].
     pub h: f64,
 }
@@ -560,8 +475,8 @@ impl WeightFilter {
             c_p: (0..rows * np)
                 .map(|k| plant.c_p[(k / np, k % np)])
                 .collect(),
-            decay: (-plant.wc * h).exp(),
-            wc: plant.wc,
+            decay: (-plant.wc_rad_s * h).exp(),
+            wc_rad_s: plant.wc_rad_s,
             h,
         })
     }
@@ -571,7 +486,7 @@ impl WeightFilter {
     #[inline]
     pub fn set_step(&mut self, h: f64) {
         if h != self.h && h.is_finite() && h > 0.0 {
-            self.decay = (-self.wc * h).exp();
+            self.decay = (-self.wc_rad_s * h).exp();
             self.h = h;
         }
     }
@@ -620,164 +535,5 @@ impl WeightFilter {
                 + rv.iter().zip(xd).map(|(c, v)| c * v).sum::<f64>();
             *xw = self.decay * *xw + (1.0 - self.decay) * y;
         }
-    }
-}
-
-/// LQR cost weights (FMU parameter names `qAccel`, `qDrift`, `qVel`, `rForce`; see the module
-/// docs for the cost).
-#[derive(Clone, Debug, PartialEq)]
-pub struct LqrWeights {
-    /// `qAccel` (>= 0) [1/(m/s^2)^2]: weight on the sum of squared absolute floor accelerations.
-    pub q_accel: f64,
-    /// `qDrift` (>= 0) [1/m^2]: weight on the sum of squared interstory drifts (drift 1 = x_1).
-    pub q_drift: f64,
-    /// `qVel` (>= 0) [1/(m/s)^2]: weight on the sum of squared floor velocities.
-    pub q_vel: f64,
-    /// `rForce` (> 0) [1/N^2]: weight on the squared force.
-    pub r_force: f64,
-}
-
-impl Default for LqrWeights {
-    fn default() -> Self {
-        LqrWeights {
-            q_accel: 1.0,
-            q_drift: 0.0,
-            q_vel: 0.0,
-            r_force: 0.1,
-        }
-    }
-}
-
-impl LqrWeights {
-    pub fn validate(&self) -> Result<(), InvalidParameter> {
-        non_negative("qAccel", self.q_accel)?;
-        non_negative("qDrift", self.q_drift)?;
-        non_negative("qVel", self.q_vel)?;
-        positive("rForce", self.r_force)?;
-        Ok(())
-    }
-}
-
-/// LQR design for the force input: matrices of the standard problem and the gain.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LqrDesign {
-    pub weights: LqrWeights,
-    /// A_p (2N x 2N).
-    pub a: DMatrix<f64>,
-    /// b_f = -(1/m1) e_{N+1} (2N).
-    pub b: DVector<f64>,
-    /// State weight Q (2N x 2N).
-    pub q: DMatrix<f64>,
-    /// Cross weight S (2N): cost term 2 x^T S f.
-    pub s: DVector<f64>,
-    /// Force weight R (scalar, > 0).
-    pub r: f64,
-    /// Stabilizing CARE solution X.
-    pub x: DMatrix<f64>,
-    /// Gain K (2N): f_d = -K x_p.
-    pub k: DVector<f64>,
-    /// ||A^T X + X A - (X b + S) R^-1 (b^T X + S^T) + Q||_F / ||Q||_F.
-    pub residual: f64,
-    /// Solver report (in the transformed form without cross term).
-    pub riccati: RiccatiSolution,
-}
-
-impl LqrDesign {
-    pub fn new(building: &ShearBuilding, weights: &LqrWeights) -> Result<Self, HinfError> {
-        weights.validate()?;
-        building.validate()?;
-        let n = building.stories();
-        let plant = GeneralizedPlant::new(building, 1.0)?;
-        let a = plant.a_p.clone();
-        linalg::require_hurwitz(&a, "A_p of the design model")?;
-        let m1 = building.m[0];
-        let mut b = DVector::zeros(2 * n);
-        b[n] = -1.0 / m1;
-        // absolute accelerations a = C_a x_p + d_a f
-        let c_a = a.rows(n, n).into_owned();
-        let mut d_a = DVector::zeros(n);
-        d_a[0] = -1.0 / m1;
-        // drifts D x: d_i = x_i - x_{i-1}
-        let dd = DMatrix::from_fn(n, n, |i, j| {
-            if i == j {
-                1.0
-            } else if j + 1 == i {
-                -1.0
-            } else {
-                0.0
-            }
-        });
-        let mut q = c_a.transpose() * &c_a * weights.q_accel;
-        {
-            let dtd = dd.transpose() * &dd * weights.q_drift;
-            let mut top = q.view_mut((0, 0), (n, n));
-            top += dtd;
-        }
-        for i in 0..n {
-            q[(n + i, n + i)] += weights.q_vel;
-        }
-        let q = (&q + q.transpose()) * 0.5;
-        let s = c_a.transpose() * &d_a * weights.q_accel;
-        let r = weights.r_force + weights.q_accel * d_a.norm_squared();
-        // transformed: A~ = A - b R^-1 S^T, Q~ = Q - S R^-1 S^T, R_ric = -b R^-1 b^T
-        let at = &a - &b * s.transpose() / r;
-        let qt = &q - &s * s.transpose() / r;
-        let qt = (&qt + qt.transpose()) * 0.5;
-        let rr = -(&b * b.transpose()) / r;
-        let riccati = solve_riccati(&at, &rr, &qt)?;
-        let x = riccati.x.clone();
-        let k = (x.transpose() * &b + &s) / r; // K^T = R^-1 (X b + S)
-        let xb_s = &x * &b + &s;
-        let lhs = a.transpose() * &x + &x * &a - &xb_s * xb_s.transpose() / r + &q;
-        let residual = linalg::fro(&lhs) / linalg::fro(&q).max(f64::MIN_POSITIVE);
-        Ok(LqrDesign {
-            weights: weights.clone(),
-            a,
-            b,
-            q,
-            s,
-            r,
-            x,
-            k,
-            residual,
-            riccati,
-        })
-    }
-
-    /// Closed loop A_p - b_f K.
-    pub fn closed_loop(&self) -> DMatrix<f64> {
-        &self.a - &self.b * self.k.transpose()
-    }
-
-    pub fn law(&self) -> LqrLaw {
-        LqrLaw {
-            k: self.k.iter().copied().collect(),
-        }
-    }
-}
-
-/// f_d = -K x_p without allocation.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LqrLaw {
-    /// K (2N): gains on x then x'.
-    pub k: Vec<f64>,
-}
-
-impl LqrLaw {
-    #[inline]
-    pub fn desired_force(&self, x_p: &[f64]) -> f64 {
-        assert_eq!(x_p.len(), self.k.len(), "x_p has the wrong length");
-        -self.k.iter().zip(x_p).map(|(k, x)| k * x).sum::<f64>()
-    }
-
-    #[inline]
-    pub fn desired_force_parts(&self, x: &[f64], xd: &[f64]) -> f64 {
-        let n = self.k.len() / 2;
-        assert!(x.len() == n && xd.len() == n, "wrong lengths");
-        let mut f = 0.0;
-        for j in 0..n {
-            f -= self.k[j] * x[j] + self.k[n + j] * xd[j];
-        }
-        f
     }
 }

@@ -67,7 +67,7 @@
 //! The paper prints `Gamma(0) = diag[1e9, 1e9, 1e4, 1e4]`. The entries follow `Gamma_i ~ th_i^2`
 //! (equal relative rates): th1^2 = 1e9, th2^2 = 2.7e9, th4^2 = (s1 + s2a)^2 = 1.1e4. We read the
 //! list as `[th1, th2, -, th4, th5]` with the entry of th3 (= s1 a0 = 1.6e5, regressor
-//! `-|x'| z`) lost, and fill it by the same rule: [`DEFAULT_GAMMA`] =
+//! `-|x'| z`) lost, and fill it by the same rule: [`DEFAULT_ADAPTATION_GAIN`] =
 //! `[1e9, 1e9, 1e10, 1e4, 1e4]`. Measured (Fig. 3 excitation, 60 s): with 1e9 for th3, a0 is
 //! still 2.6 % off and drags the others (s2b 38 % off); with 1e10 every parameter converges;
 //! 1e11 converges too but is noisier at small rhoN. The lab experiment of section IV.D adapted
@@ -133,9 +133,12 @@ pub const PARAM_NAMES: [&str; NUM_PARAMS] = ["sigma0a", "sigma0b", "a0", "sigma2
 
 /// Default adaptation gains: the paper's printed entries with the missing th3 entry filled in
 /// (see the module docs).
-pub const DEFAULT_GAMMA: [f64; NUM_PARAMS] = [1e9, 1e9, 1e10, 1e4, 1e4];
+pub const DEFAULT_ADAPTATION_GAIN: [f64; NUM_PARAMS] = [1e9, 1e9, 1e10, 1e4, 1e4];
 /// The paper's observer gain L [m/(N s)]. Not the default (see the module docs).
 pub const PAPER_L: f64 = 0.05;
+/// Default factor of the projection bounds `[p / factor, p * factor]` around the initial
+/// estimates (the FMU parameter `boundFactor`).
+pub const DEFAULT_BOUND_FACTOR: f64 = 10.0;
 /// Default rhoN (units of phi^T phi, a mix of m^2 and (m/s)^2).
 ///
 /// The paper gives none. With the small damper's signals (|x'| up to 0.05 m/s) `phi^T phi` is
@@ -181,7 +184,7 @@ pub struct IdentifierConfig {
     /// assumption (i), used throughout.
     pub initial: LuGreParams,
     /// Constant diagonal adaptation gain, one entry per theta_i; 0 freezes that parameter.
-    pub gamma: [f64; NUM_PARAMS],
+    pub adaptation_gain: [f64; NUM_PARAMS],
     /// Normalization constant rhoN > 0 of `N^2 = rhoN + phi^T phi`.
     pub rho_n: f64,
     /// Observer gain L >= 0 [m/(N s)].
@@ -197,7 +200,7 @@ pub struct IdentifierConfig {
 }
 
 impl Default for IdentifierConfig {
-    /// Table I initial values (s1 = 36.2), [`DEFAULT_GAMMA`], [`DEFAULT_RHO_N`], L = 0 (not the
+    /// Table I initial values (s1 = 36.2), [`DEFAULT_ADAPTATION_GAIN`], [`DEFAULT_RHO_N`], L = 0 (not the
     /// paper's [`PAPER_L`], see the module docs), bounds initial/10 .. initial*10, z_hat(0) = 0,
     /// [`Intersample::Midpoint`].
     fn default() -> Self {
@@ -206,16 +209,17 @@ impl Default for IdentifierConfig {
 }
 
 impl IdentifierConfig {
-    /// The default gains with the given initial estimates and bounds [p/10, 10 p] around them.
+    /// The default gains with the given initial estimates and bounds
+    /// [p / [`DEFAULT_BOUND_FACTOR`], p * [`DEFAULT_BOUND_FACTOR`]] around them.
     pub fn with_initial(initial: LuGreParams) -> Self {
         let p = bounded_params(&initial);
         IdentifierConfig {
             initial,
-            gamma: DEFAULT_GAMMA,
+            adaptation_gain: DEFAULT_ADAPTATION_GAIN,
             rho_n: DEFAULT_RHO_N,
             l: 0.0,
-            lower: p.map(|x| x / 10.0),
-            upper: p.map(|x| x * 10.0),
+            lower: p.map(|x| x / DEFAULT_BOUND_FACTOR),
+            upper: p.map(|x| x * DEFAULT_BOUND_FACTOR),
             z0: 0.0,
             intersample: Intersample::Midpoint,
         }
@@ -232,7 +236,7 @@ impl IdentifierConfig {
     /// Every check of the module docs; the error names the parameter, its value and its range.
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         positive("sigma1", self.initial.sigma1)?;
-        for (i, g) in self.gamma.iter().enumerate() {
+        for (i, g) in self.adaptation_gain.iter().enumerate() {
             non_negative(&format!("Gamma[{}]", i + 1), *g)?;
         }
         positive("rhoN", self.rho_n)?;
@@ -291,7 +295,7 @@ impl IdentifierConfig {
     /// fixed inverse.
     pub fn frozen(&self) -> Self {
         IdentifierConfig {
-            gamma: [0.0; NUM_PARAMS],
+            adaptation_gain: [0.0; NUM_PARAMS],
             ..self.clone()
         }
     }
@@ -486,7 +490,7 @@ impl Identifier {
 
         // Adaptive law (18), exact along the held regressor.
         let n2 = self.cfg.rho_n + phi.iter().map(|p| p * p).sum::<f64>();
-        let g = &self.cfg.gamma;
+        let g = &self.cfg.adaptation_gain;
         let q: f64 = (0..NUM_PARAMS).map(|i| g[i] * phi[i] * phi[i]).sum();
         let x = q * dt / n2;
         // (1 - e^-x)/q, -> dt/N^2 as x -> 0.
@@ -619,7 +623,7 @@ mod tests {
     #[test]
     fn validation_names_the_parameter() {
         let mut c = IdentifierConfig::default();
-        c.gamma[2] = -1.0;
+        c.adaptation_gain[2] = -1.0;
         assert_eq!(c.validate().unwrap_err().name, "Gamma[3]");
         let mut c = IdentifierConfig::default();
         c.rho_n = 0.0;
@@ -671,7 +675,7 @@ mod tests {
     #[test]
     fn zero_gain_freezes_and_nonfinite_input_is_ignored() {
         let mut c = IdentifierConfig::default();
-        c.gamma = [1e9, 0.0, 1e9, 0.0, 1e4];
+        c.adaptation_gain = [1e9, 0.0, 1e9, 0.0, 1e4];
         let mut id = Identifier::new(c).unwrap();
         let th0 = id.theta();
         for k in 0..1000 {

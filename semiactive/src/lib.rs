@@ -9,22 +9,30 @@
 //! - [`damper`]: modified LuGre (section III.A, eqs. 5-8) and Spencer's Bouc-Wen model
 //! - [`plant`]: building + damper as one ODE, integrated by [`integrator`]
 //! - [`excitation`]: ground motions
-//! - [`hinf`]: generalized plant, gamma_min, Riccati solution and the bilinear H-infinity and
-//!   LQR force laws (section IV.A)
+//! - [`design_model`]: the design model's state matrix A_p, shared by both force-law designs,
+//!   and their errors
+//! - [`hinf`]: generalized plant, gamma_min, Riccati solution and the bilinear H-infinity force
+//!   law (section IV.A)
+//! - [`lqr`]: the LQR force law the paper compares with
+//! - [`linalg`]: the dense numerics of the designs (eigenvalues, H-infinity norm, sign function,
+//!   Lyapunov and Riccati solvers), one algorithm per file
 //! - [`identification`]: adaptive identification of the LuGre damper with observer (III.B)
-//! - [`inverse`]: adaptive/fixed inverse, clipped on-off and constant voltage laws (IV.B)
+//! - [`voltage`]: the voltage laws: adaptive/fixed inverse, clipped on-off and constant (IV.B)
 //! - [`controller`]: force law + voltage law as one sampled-data controller (Fig. 2)
 
 pub mod choice;
 pub mod controller;
 pub mod damper;
+pub mod design_model;
 pub mod excitation;
 pub mod hinf;
 pub mod identification;
 pub mod integrator;
-pub mod inverse;
+pub mod linalg;
+pub mod lqr;
 pub mod params;
 pub mod plant;
 pub mod structure;
+pub mod voltage;
 
 pub use params::InvalidParameter;

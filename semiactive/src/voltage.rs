@@ -163,7 +163,7 @@ pub fn clipped_on_off(f_d: f64, f_meas: f64, v_max: f64) -> f64 {
 
 /// Length of [`VoltageController::state`]: the adaptive identifier's state, then the frozen
 /// observer's.
-pub const CONTROLLER_STATE_LEN: usize = 2 * STATE_LEN;
+pub const VOLTAGE_STATE_LEN: usize = 2 * STATE_LEN;
 
 /// A voltage law with the adaptive identifier and the frozen-parameter observer of the fixed
 /// inverse. Both run at every sample whatever the law, so the identifier's outputs (f_hat,
@@ -242,8 +242,8 @@ impl VoltageController {
     }
 
     /// Both observers' states, adaptive first.
-    pub fn state(&self) -> [f64; CONTROLLER_STATE_LEN] {
-        let mut s = [0.0; CONTROLLER_STATE_LEN];
+    pub fn state(&self) -> [f64; VOLTAGE_STATE_LEN] {
+        let mut s = [0.0; VOLTAGE_STATE_LEN];
         s[..STATE_LEN].copy_from_slice(&self.adaptive.state());
         s[STATE_LEN..].copy_from_slice(&self.fixed.state());
         s
@@ -251,11 +251,11 @@ impl VoltageController {
 
     /// Restore a state written by [`state`](Self::state); on error nothing changes.
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), InvalidParameter> {
-        if s.len() != CONTROLLER_STATE_LEN {
+        if s.len() != VOLTAGE_STATE_LEN {
             return Err(InvalidParameter {
                 name: "controller state length".into(),
                 value: s.len() as f64,
-                allowed: format!("[{CONTROLLER_STATE_LEN}, {CONTROLLER_STATE_LEN}]"),
+                allowed: format!("[{VOLTAGE_STATE_LEN}, {VOLTAGE_STATE_LEN}]"),
             });
         }
         let mut a = self.adaptive.clone();

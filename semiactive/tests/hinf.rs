@@ -4,13 +4,13 @@
 //! filter, and the hand-written matrices of SPEC 2.1.
 
 use nalgebra::{Complex, DMatrix, DVector};
-use semiactive::hinf::linalg::{
+use semiactive::design_model::DesignError;
+use semiactive::hinf::{DesiredDamping, GeneralizedPlant, HinfDesign, HinfWeights};
+use semiactive::linalg::{
     eigenvalues, hinf_norm, imaginary_axis_eigenvalues, is_hurwitz, riccati_residuals,
     solve_lyapunov, solve_riccati,
 };
-use semiactive::hinf::{
-    GeneralizedPlant, HinfDesign, HinfError, HinfWeights, LqrDesign, LqrWeights,
-};
+use semiactive::lqr::{LqrDesign, LqrWeights};
 use semiactive::structure::ShearBuilding;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -361,7 +361,7 @@ fn riccati_residual_tiny_four_story() {
     let b1 = DMatrix::from_column_slice(d.plant.states(), 1, d.plant.b1.as_slice());
     let ce = d.plant.c_eps(d.eps);
     let sweep = sweep_max(
-        |w| semiactive::hinf::linalg::gain_at(&d.plant.a, &b1, &ce, w).unwrap(),
+        |w| semiactive::linalg::gain_at(&d.plant.a, &b1, &ce, w).unwrap(),
         0.1,
         1e4,
     );
@@ -417,7 +417,7 @@ fn gamma_just_above_gamma_min_solves_and_just_below_fails() {
         ..HinfWeights::default()
     };
     match HinfDesign::new(&bld, &w) {
-        Err(HinfError::GammaTooSmall { gamma, gamma_min }) => {
+        Err(DesignError::GammaTooSmall { gamma, gamma_min }) => {
             assert_eq!(gamma, w.gamma);
             assert_eq!(gamma_min, gmin);
             let msg = HinfDesign::new(&bld, &w).unwrap_err().to_string();
@@ -455,14 +455,14 @@ fn riccati_matches_its_own_definition_for_several_gammas() {
 fn design_model_without_damping_is_a_clear_error() {
     let bld = ShearBuilding::new(vec![1.0, 1.0], vec![100.0, 100.0], vec![0.0, 0.0]).unwrap();
     let e = HinfDesign::new(&bld, &HinfWeights::default()).unwrap_err();
-    assert!(matches!(e, HinfError::NotHurwitz { .. }), "{e:?}");
+    assert!(matches!(e, DesignError::NotHurwitz { .. }), "{e:?}");
     let msg = e.to_string();
     assert!(
         msg.contains("not Hurwitz") && msg.contains("real part"),
         "{msg}"
     );
     let e = LqrDesign::new(&bld, &LqrWeights::default()).unwrap_err();
-    assert!(matches!(e, HinfError::NotHurwitz { .. }), "{e:?}");
+    assert!(matches!(e, DesignError::NotHurwitz { .. }), "{e:?}");
 }
 
 #[test]
@@ -521,9 +521,9 @@ fn invalid_weights_name_parameter_value_and_range() {
     ];
     for (w, name) in cases {
         match HinfDesign::new(&bld, &w) {
-            Err(HinfError::Parameter(p)) => {
+            Err(DesignError::Parameter(p)) => {
                 assert_eq!(p.name, name);
-                let msg = HinfError::Parameter(p).to_string();
+                let msg = DesignError::Parameter(p).to_string();
                 assert!(msg.contains(name) && msg.contains("allowed range"), "{msg}");
             }
             other => panic!("{name}: expected a parameter error, got {other:?}"),
@@ -561,7 +561,7 @@ fn invalid_weights_name_parameter_value_and_range() {
     ];
     for (w, name) in lcases {
         match LqrDesign::new(&bld, &w) {
-            Err(HinfError::Parameter(p)) => assert_eq!(p.name, name),
+            Err(DesignError::Parameter(p)) => assert_eq!(p.name, name),
             other => panic!("{name}: expected a parameter error, got {other:?}"),
         }
     }
@@ -590,19 +590,19 @@ fn law_equals_eq_27_and_does_not_allocate() {
         let b2 = d.plant.b2(xs);
         let want =
             -(1.0 / (w.rho * w.rho)) * (1.0 + w.m0 * z.norm_squared()) * b2.dot(&(&d.p * &x));
-        let (c_d, f_d) = law.desired_damping(xs);
+        let DesiredDamping { c_d, f_d } = law.desired_damping(xs);
         assert!(
             (c_d - want).abs() <= 1e-12 * want.abs().max(1e-300),
             "{c_d} vs {want}"
         );
         assert_eq!(f_d, c_d * xs[n]);
-        let (c2, f2) = law.desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..]);
-        assert_eq!((c2, f2), (c_d, f_d));
+        let parts = law.desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..]);
+        assert_eq!(parts, DesiredDamping { c_d, f_d });
     }
     // pure velocity of floor 1: c_d = P_{N+1,N+1} x1'^2 / (rho^2 m1) > 0 (dissipative)
     let mut xs = vec![0.0; d.plant.states()];
     xs[n] = 0.1;
-    let (c_d, f_d) = law.desired_damping(&xs);
+    let DesiredDamping { c_d, f_d } = law.desired_damping(&xs);
     assert!(c_d > 0.0 && f_d > 0.0);
     assert!(rel(c_d, d.p[(n, n)] * 0.01 / (w.rho * w.rho * bld.m[0])) < 1e-12);
     // no heap allocation per call
@@ -612,10 +612,10 @@ fn law_equals_eq_27_and_does_not_allocate() {
     let before = allocations();
     let mut acc = 0.0;
     for xs in &states {
-        acc += law.desired_damping(xs).0;
+        acc += law.desired_damping(xs).c_d;
         acc += law
             .desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..])
-            .1;
+            .f_d;
         filter.step(&xs[..2 * n], &mut xw);
         filter.step_parts(&xs[..n], &xs[n..2 * n], &mut xw);
         acc += lqr.desired_force(&xs[..2 * n]) + lqr.desired_force_parts(&xs[..n], &xs[n..2 * n]);

@@ -348,7 +348,7 @@ impl Euler {
         let eps = f_hat - f;
         let n2 = cfg.rho_n + phi.iter().map(|p| p * p).sum::<f64>();
         for i in 0..NUM_PARAMS {
-            self.theta[i] -= dt * cfg.gamma[i] * phi[i] * eps / n2;
+            self.theta[i] -= dt * cfg.adaptation_gain[i] * phi[i] * eps / n2;
         }
         self.z += dt * (xd - self.theta[2] / s1 * xd.abs() * z - cfg.l * eps);
         eps
@@ -370,7 +370,7 @@ fn euler_vs_exact(cfg: &IdentifierConfig, t_end: f64) -> (Option<f64>, f64, f64)
         let s = rig.sample();
         let phi = [s.z, s.z * s.v, -s.xd.abs() * s.z, s.xd, s.xd * s.v];
         let q: f64 = (0..NUM_PARAMS)
-            .map(|i| cfg.gamma[i] * phi[i] * phi[i])
+            .map(|i| cfg.adaptation_gain[i] * phi[i] * phi[i])
             .sum();
         max_x = max_x.max(DT * q / (cfg.rho_n + phi.iter().map(|p| p * p).sum::<f64>()));
         if diverged_at.is_none() {
@@ -409,7 +409,7 @@ fn explicit_euler_diverges_with_the_papers_gains_and_the_exact_update_does_not()
             "rhoN = {rho_n:e}, L = {l}, Gamma = {:?}: max dt phi'Gamma phi/N^2 = {max_x:.0} \
              (explicit Euler needs < 2): Euler diverged at t = {div:?} s; exact update stays \
              bounded, RMS ratio from 2 s {rms:.4}",
-            cfg.gamma
+            cfg.adaptation_gain
         );
         assert!(max_x > 2.0);
         assert!(div.is_some(), "explicit Euler did not diverge");

@@ -5,9 +5,9 @@ use rand_chacha::ChaCha8Rng;
 use semiactive::damper::LuGreParams;
 use semiactive::identification::{theta_from_params, IdentifierConfig, PAPER_L};
 use semiactive::integrator::Dopri5;
-use semiactive::inverse::{
+use semiactive::voltage::{
     clipped_on_off, inverse_voltage, VoltageController, VoltageLaw, VoltageLawConfig,
-    CONTROLLER_STATE_LEN, DEFAULT_DELTA,
+    DEFAULT_DELTA, VOLTAGE_STATE_LEN,
 };
 use std::f64::consts::PI;
 
@@ -172,7 +172,7 @@ fn controller_state_round_trip() {
         z += 1e-3 * TRUTH.z_rate(xd, z);
     }
     let s = a.state();
-    assert_eq!(s.len(), CONTROLLER_STATE_LEN);
+    assert_eq!(s.len(), VOLTAGE_STATE_LEN);
     let mut b = controller(VoltageLaw::AdaptiveInverse);
     b.set_state(&s).unwrap();
     assert_eq!(a, b);

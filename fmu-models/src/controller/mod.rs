@@ -14,10 +14,11 @@ use semiactive::controller::{
     ControllerConfig, ControllerInputs, ControllerOutputs, MrDamperController,
 };
 use semiactive::damper::LuGreParams;
-use semiactive::hinf::{HinfWeights, LqrWeights};
+use semiactive::hinf::HinfWeights;
 use semiactive::identification::IdentifierConfig;
-use semiactive::inverse::VoltageLawConfig;
+use semiactive::lqr::LqrWeights;
 use semiactive::structure::{ShearBuilding, StructureFile};
+use semiactive::voltage::VoltageLawConfig;
 use std::path::Path;
 use variables::Layout;
 
@@ -56,7 +57,9 @@ impl MrDamperControllerFmu {
             ));
         }
         let mut identifier = IdentifierConfig::with_initial(initial).with_bound_factor(factor);
-        identifier.gamma.copy_from_slice(&v[l.adaptation_gain]);
+        identifier
+            .adaptation_gain
+            .copy_from_slice(&v[l.adaptation_gain]);
         identifier.rho_n = v[l.rho_n];
         identifier.l = v[l.observer_gain];
         let config = ControllerConfig {

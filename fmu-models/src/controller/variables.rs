@@ -5,10 +5,13 @@ use crate::selector::Selection;
 use fmi2_export::{layout, ModelInfo, VariableTable, Vr, VrRange, NON_NEGATIVE};
 use semiactive::controller::ForceLaw;
 use semiactive::damper::LuGreParams;
-use semiactive::hinf::{HinfWeights, LqrWeights};
-use semiactive::identification::{IdentifierConfig, DEFAULT_GAMMA, DEFAULT_RHO_N};
-use semiactive::inverse::{VoltageLaw, DEFAULT_DELTA};
+use semiactive::hinf::HinfWeights;
+use semiactive::identification::{
+    IdentifierConfig, DEFAULT_ADAPTATION_GAIN, DEFAULT_BOUND_FACTOR, DEFAULT_RHO_N,
+};
+use semiactive::lqr::LqrWeights;
 use semiactive::structure::{StructureFile, MAX_STORIES};
+use semiactive::voltage::{VoltageLaw, DEFAULT_DELTA};
 
 pub fn force_laws() -> Selection<ForceLaw> {
     Selection::all("ForceLaw", "Law giving the desired damper force f_d")
@@ -72,11 +75,11 @@ layout! {
         sigma2a_init: Vr = t.parameter("sigma2a_init", Some("N.s/m"), INIT.sigma2a, NON_NEGATIVE, "Initial estimate of sigma2a (Table I initial value)"),
         sigma2b_init: Vr = t.parameter("sigma2b_init", Some("N.s/(m.V)"), INIT.sigma2b, NON_NEGATIVE, "Initial estimate of sigma2b (Table I initial value)"),
         fc_init: Vr = t.parameter("Fc_init", Some("N"), INIT.fc, NON_NEGATIVE, "Initial estimate of Fc (Table I initial value)"),
-        bound_factor: Vr = t.parameter("boundFactor", None, 10.0, (Some(1.0), None), "Projection bounds of the estimates of [sigma0a, sigma0b, a0, sigma2a, sigma2b]: [initial/boundFactor, initial*boundFactor]; must be > 1"),
+        bound_factor: Vr = t.parameter("boundFactor", None, DEFAULT_BOUND_FACTOR, (Some(1.0), None), "Projection bounds of the estimates of [sigma0a, sigma0b, a0, sigma2a, sigma2b]: [initial/boundFactor, initial*boundFactor]; must be > 1"),
         /// The observer gain L of eq. (17).
         observer_gain: Vr = t.parameter("L", Some("m/(N.s)"), IdentifierConfig::default().l, NON_NEGATIVE, "Observer gain L of eq. (17) (the paper used 0.05)"),
         /// The adaptation gains Gamma of eq. (18).
-        adaptation_gain: VrRange = t.parameter_array("Gamma", None, &DEFAULT_GAMMA, NON_NEGATIVE, |i| {
+        adaptation_gain: VrRange = t.parameter_array("Gamma", None, &DEFAULT_ADAPTATION_GAIN, NON_NEGATIVE, |i| {
             format!("Adaptation gain of theta[{i}] (constant diagonal Gamma, eq. 18); 0 freezes it")
         }),
         rho_n: Vr = t.parameter("rhoN", None, DEFAULT_RHO_N, NON_NEGATIVE, "Normalization N^2 = rhoN + phi^T phi of the adaptive law; must be > 0"),
