@@ -23,8 +23,9 @@ struct Args {
     plant: PathBuf,
     #[arg(long, default_value = "target/fmu/MRDamperController.fmu")]
     controller: PathBuf,
-    #[arg(long, default_value_t = 4)]
-    stories: usize,
+    /// Number of stories: read from the plant FMU; if given, it must match it
+    #[arg(long)]
+    stories: Option<usize>,
     /// random, kanai-tajimi, el-centro, or a .AT2 / two-column CSV file
     #[arg(long, default_value = "random")]
     motion: String,
@@ -119,20 +120,23 @@ fn main() -> Result<(), String> {
         axes.push(Axis::parse(Target::Controller, c)?);
     }
     let sets = parameter_grid(&axes);
-    let cases: Vec<Case> = a
-        .cases
-        .chars()
-        .map(|l| Case::from_letter(l).ok_or_else(|| format!("unknown case \"{l}\" (use a-j)")))
-        .collect::<Result<_, _>>()?;
+    let cases = Case::parse_letters(&a.cases)?;
     let cases = if cases.is_empty() {
         ALL_CASES.to_vec()
     } else {
         cases
     };
+    let stories = master::cosim::stories("plant", &a.plant)?;
+    if let Some(given) = a.stories.filter(|&n| n != stories) {
+        return Err(format!(
+            "--stories {given}, but {} has {stories} stories",
+            a.plant.display()
+        ));
+    }
     let base = StudyConfig {
         plant_fmu: a.plant.clone(),
         controller_fmu: a.controller.clone(),
-        stories: a.stories,
+        stories,
         ag: vec![],
         h: a.step,
         plant_parameters: vec![],
@@ -145,7 +149,7 @@ fn main() -> Result<(), String> {
     let t0 = Instant::now();
     let rows = sweep(&base, &motions, &sets, &cases, threads);
     let elapsed = t0.elapsed();
-    write_csv(&rows, a.stories, &a.out)?;
+    write_csv(&rows, stories, &a.out)?;
     let failed = rows.iter().filter(|r| r.metrics.is_err()).count();
     eprintln!(
         "{} jobs ({} motions x {} parameter sets x {} cases) on {threads} threads in {:.3} s; {failed} failed; wrote {}",

@@ -54,39 +54,60 @@ struct VarInfo {
     kind: VarKind,
 }
 
-/// Extracted FMU archives, shared by every instance of the same file (unchanged since it was
-/// extracted: same length and modification time), so a study of ten cases unzips each FMU once.
-static IMPORTS: std::sync::Mutex<
-    Vec<(
-        PathBuf,
-        u64,
-        std::time::SystemTime,
-        std::sync::Arc<Fmi2Import>,
-    )>,
-> = std::sync::Mutex::new(Vec::new());
+/// An extracted FMU archive, shared by every instance of the same file while it is unchanged
+/// since it was extracted (same length and modification time), so a study of ten cases unzips
+/// each FMU once.
+struct CachedImport {
+    path: PathBuf,
+    len: u64,
+    modified: std::time::SystemTime,
+    import: std::sync::Arc<Fmi2Import>,
+}
+
+static IMPORTS: std::sync::Mutex<Vec<CachedImport>> = std::sync::Mutex::new(Vec::new());
 
 fn shared_import(name: &str, path: &Path) -> Result<std::sync::Arc<Fmi2Import>, String> {
+    if !path.exists() {
+        return Err(format!(
+            "{name}: FMU file {} does not exist",
+            path.display()
+        ));
+    }
     let meta = std::fs::metadata(path)
         .map_err(|e| format!("{name}: cannot read {}: {e}", path.display()))?;
-    let key = (
-        std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf()),
-        meta.len(),
-        meta.modified().unwrap_or(std::time::UNIX_EPOCH),
-    );
+    let path = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+    let (len, modified) = (meta.len(), meta.modified().unwrap_or(std::time::UNIX_EPOCH));
     let mut cache = IMPORTS.lock().unwrap_or_else(|p| p.into_inner());
     if let Some(hit) = cache
         .iter()
-        .find(|c| c.0 == key.0 && c.1 == key.1 && c.2 == key.2)
+        .find(|c| c.path == path && c.len == len && c.modified == modified)
     {
-        return Ok(hit.3.clone());
+        return Ok(hit.import.clone());
     }
-    cache.retain(|c| c.0 != key.0);
-    crate::archive::check_archive(path).map_err(|e| format!("{name}: {e}"))?;
-    let import: Fmi2Import = fmi::import::from_path(path)
+    cache.retain(|c| c.path != path);
+    crate::archive::check_archive(&path).map_err(|e| format!("{name}: {e}"))?;
+    let import: Fmi2Import = fmi::import::from_path(&path)
         .map_err(|e| format!("{name}: cannot load {}: {e}", path.display()))?;
     let import = std::sync::Arc::new(import);
-    cache.push((key.0, key.1, key.2, import.clone()));
+    cache.push(CachedImport {
+        path,
+        len,
+        modified,
+        import: import.clone(),
+    });
     Ok(import)
+}
+
+/// N of a plant or controller FMU: how many of the variables x[1], x[2], ... it has.
+fn count_stories(has: impl Fn(&str) -> bool) -> usize {
+    (1..).take_while(|i| has(&format!("x[{i}]"))).count()
+}
+
+/// N of the FMU at `path`, read from its model description (see [`Fmu::stories`]).
+pub fn stories(name: &str, path: &Path) -> Result<usize, String> {
+    let import = shared_import(name, path)?;
+    let vars = &import.model_description().model_variables.variables;
+    Ok(count_stories(|n| vars.iter().any(|v| v.name == n)))
 }
 
 /// One loaded, instantiated FMU.
@@ -96,6 +117,8 @@ pub struct Fmu {
     _import: std::sync::Arc<Fmi2Import>,
     inst: InstanceCS,
     vars: HashMap<String, VarInfo>,
+    /// The Real outputs, in the order of the model description.
+    real_outputs: Vec<String>,
 }
 
 /// An error of an FMI call, with what the FMU logged about it.
@@ -115,14 +138,18 @@ fn fmi_err(fmu: &str, what: &str, t: Option<f64>, e: impl std::fmt::Display) -> 
 impl Fmu {
     pub fn load(name: &str, path: &Path) -> Result<Fmu, String> {
         crate::fmulog::init();
-        if !path.exists() {
-            return Err(format!(
-                "{name}: FMU file {} does not exist",
-                path.display()
-            ));
-        }
         let import = shared_import(name, path)?;
         let md = import.model_description();
+        let real_outputs = md
+            .model_variables
+            .variables
+            .iter()
+            .filter(|v| {
+                v.causality == Causality::Output
+                    && matches!(v.elem, ScalarVariableElement::Real { .. })
+            })
+            .map(|v| v.name.clone())
+            .collect();
         let vars =
             md.model_variables
                 .variables
@@ -154,6 +181,7 @@ impl Fmu {
             _import: import,
             inst,
             vars,
+            real_outputs,
         })
     }
 
@@ -186,6 +214,16 @@ impl Fmu {
         self.vars.contains_key(name)
     }
 
+    /// The number of stories N: the plant's outputs and the controller's inputs are x[1..N].
+    pub fn stories(&self) -> usize {
+        count_stories(|n| self.has(n))
+    }
+
+    /// The names of the Real outputs, in the order of the model description.
+    pub fn real_outputs(&self) -> &[String] {
+        &self.real_outputs
+    }
+
     /// Set a parameter (before initialization) by name, converted to its type.
     pub fn set_parameter(&mut self, name: &str, value: Value) -> Result<(), String> {
         let v = self.var(name)?.clone();
@@ -216,6 +254,12 @@ impl Fmu {
         r.map_err(|e| fmi_err(&self.name, &format!("setting {name} = {value:?}"), None, e))
     }
 
+    /// Set every (name, value) of `list` in order, as [`Fmu::set_parameter`] does.
+    pub fn set_parameters<S: AsRef<str>>(&mut self, list: &[(S, Value)]) -> Result<(), String> {
+        list.iter()
+            .try_for_each(|(name, v)| self.set_parameter(name.as_ref(), *v))
+    }
+
     pub fn get_reals(&mut self, vrs: &[u32], out: &mut [f64], t: f64) -> Result<(), String> {
         self.inst
             .get_real(vrs, out)
@@ -231,12 +275,28 @@ impl Fmu {
     }
 
     pub fn initialize(&mut self, start: f64) -> Result<(), String> {
+        self.initialize_with_inputs(start, &[], &[])
+    }
+
+    /// Initialize with the Real inputs `vrs` set to `values` in initialization mode (so the
+    /// outputs at `start` are computed with them).
+    pub fn initialize_with_inputs(
+        &mut self,
+        start: f64,
+        vrs: &[u32],
+        values: &[f64],
+    ) -> Result<(), String> {
         let n = self.name.clone();
         self.inst
             .setup_experiment(None, start, None)
             .map_err(|e| fmi_err(&n, "fmi2SetupExperiment", None, e))?;
         Common::enter_initialization_mode(&mut self.inst)
             .map_err(|e| fmi_err(&n, "fmi2EnterInitializationMode", None, e))?;
+        if !vrs.is_empty() {
+            self.inst
+                .set_real(vrs, values)
+                .map_err(|e| fmi_err(&n, "setting the inputs", None, e))?;
+        }
         Common::exit_initialization_mode(&mut self.inst)
             .map_err(|e| fmi_err(&n, "fmi2ExitInitializationMode", None, e))?;
         Ok(())
@@ -314,6 +374,15 @@ pub fn standard_connections(n: usize, ideal: Option<&str>) -> (Vec<Connection>, 
     (to_ctrl, to_plant)
 }
 
+/// What the controller gets of the plant's outputs. At every communication point k the values
+/// read from the plant for the plant -> controller connections (in the order of the connections)
+/// pass through `measure` before they are set on the controller, so that a test can corrupt them
+/// (sensor noise, delay) inside the one stepping loop. Without one the controller gets them as
+/// they are.
+pub trait Measurement: Send {
+    fn measure(&mut self, k: usize, values: &mut [f64]);
+}
+
 /// A closed-loop run of a plant FMU and a controller FMU.
 pub struct ClosedLoop {
     pub plant: Fmu,
@@ -324,6 +393,8 @@ pub struct ClosedLoop {
     buf: Vec<f64>,
     /// Advanced by one every 1000 communication points, if set.
     pub progress: Option<indicatif::ProgressBar>,
+    /// Applied to the measurements on their way to the controller, if set.
+    pub measurement: Option<Box<dyn Measurement>>,
 }
 
 /// Recorded trajectories: one row per communication point, columns named.
@@ -334,10 +405,44 @@ pub struct Record {
 }
 
 impl Record {
+    /// An empty record with the columns `time`, `ag`, `plant.NAME` for each of `plant_rec` and
+    /// `ctrl.NAME` for each of `ctrl_rec`.
+    pub fn new<S: AsRef<str>>(plant_rec: &[S], ctrl_rec: &[S]) -> Record {
+        Record {
+            columns: ["time".to_string(), "ag".into()]
+                .into_iter()
+                .chain(plant_rec.iter().map(|s| format!("plant.{}", s.as_ref())))
+                .chain(ctrl_rec.iter().map(|s| format!("ctrl.{}", s.as_ref())))
+                .collect(),
+            rows: vec![],
+        }
+    }
+
+    /// Append the row of a sample.
+    pub fn push(&mut self, s: &Sample) {
+        let mut row = Vec::with_capacity(2 + s.plant.len() + s.controller.len());
+        row.push(s.t);
+        row.push(s.ag);
+        row.extend_from_slice(s.plant);
+        row.extend_from_slice(s.controller);
+        self.rows.push(row);
+    }
+
     pub fn column(&self, name: &str) -> Option<Vec<f64>> {
         let j = self.columns.iter().position(|c| c == name)?;
         Some(self.rows.iter().map(|r| r[j]).collect())
     }
+}
+
+/// The recorded values at one communication point: the true plant values (whatever the
+/// controller measured) and the controller's, after both FMUs' inputs are set for the step.
+#[derive(Clone, Copy, Debug)]
+pub struct Sample<'a> {
+    pub k: usize,
+    pub t: f64,
+    pub ag: f64,
+    pub plant: &'a [f64],
+    pub controller: &'a [f64],
 }
 
 impl ClosedLoop {
@@ -371,6 +476,7 @@ impl ClosedLoop {
             ag_vr,
             buf: vec![0.0; n],
             progress: None,
+            measurement: None,
         })
     }
 
@@ -403,6 +509,35 @@ impl ClosedLoop {
         ctrl_rec: &[&str],
         decimation: usize,
     ) -> Result<(Record, Option<String>), String> {
+        let mut rec = Record::new(plant_rec, ctrl_rec);
+        let err = self.run_each(
+            ag.iter().copied(),
+            h,
+            plant_rec,
+            ctrl_rec,
+            decimation,
+            |s| {
+                rec.push(s);
+                Ok(())
+            },
+        )?;
+        Ok((rec, err))
+    }
+
+    /// The stepping loop of every run (SPEC section 4), from t = 0 with one communication point
+    /// per sample of `ag` (step h): hand each `decimation`-th point's values of `plant_rec` and
+    /// `ctrl_rec` to `on_sample` instead of keeping them. Returns the failure during the run (of
+    /// an FMU or of `on_sample`), `Err` only for one before the first step. The FMUs are
+    /// terminated and freed however the run ends.
+    pub fn run_each(
+        &mut self,
+        ag: impl IntoIterator<Item = f64>,
+        h: f64,
+        plant_rec: &[&str],
+        ctrl_rec: &[&str],
+        decimation: usize,
+        mut on_sample: impl FnMut(&Sample) -> Result<(), String>,
+    ) -> Result<Option<String>, String> {
         let any = [
             Causality::Output,
             Causality::Input,
@@ -417,14 +552,6 @@ impl ClosedLoop {
             .iter()
             .map(|n| self.controller.real_vr(n, &any))
             .collect::<Result<_, _>>()?;
-        let mut rec = Record {
-            columns: std::iter::once("time".to_string())
-                .chain(std::iter::once("ag".into()))
-                .chain(plant_rec.iter().map(|s| format!("plant.{s}")))
-                .chain(ctrl_rec.iter().map(|s| format!("ctrl.{s}")))
-                .collect(),
-            rows: vec![],
-        };
         if let Err(e) = self
             .plant
             .initialize(0.0)
@@ -437,14 +564,19 @@ impl ClosedLoop {
         let mut pv = vec![0.0; p_vrs.len()];
         let mut cv = vec![0.0; c_vrs.len()];
         let decimation = decimation.max(1);
+        let mut ag = ag.into_iter().peekable();
         let result = (|| -> Result<(), String> {
-            for (k, &a) in ag.iter().enumerate() {
+            let mut k = 0;
+            while let Some(a) = ag.next() {
                 let t = k as f64 * h;
                 self.plant.set_reals(&[self.ag_vr], &[a], t)?;
                 // SPEC 4: plant outputs -> controller inputs -> controller outputs -> plant inputs.
                 let n = self.to_ctrl.0.len();
                 self.plant
                     .get_reals(&self.to_ctrl.0, &mut self.buf[..n], t)?;
+                if let Some(m) = &mut self.measurement {
+                    m.measure(k, &mut self.buf[..n]);
+                }
                 self.controller
                     .set_reals(&self.to_ctrl.1, &self.buf[..n], t)?;
                 let m = self.to_plant.0.len();
@@ -454,14 +586,15 @@ impl ClosedLoop {
                 if k % decimation == 0 {
                     self.plant.get_reals(&p_vrs, &mut pv, t)?;
                     self.controller.get_reals(&c_vrs, &mut cv, t)?;
-                    let mut row = Vec::with_capacity(2 + pv.len() + cv.len());
-                    row.push(t);
-                    row.push(a);
-                    row.extend_from_slice(&pv);
-                    row.extend_from_slice(&cv);
-                    rec.rows.push(row);
+                    on_sample(&Sample {
+                        k,
+                        t,
+                        ag: a,
+                        plant: &pv,
+                        controller: &cv,
+                    })?;
                 }
-                if k + 1 == ag.len() {
+                if ag.peek().is_none() {
                     break;
                 }
                 if k % 1000 == 999 {
@@ -471,11 +604,12 @@ impl ClosedLoop {
                 }
                 self.plant.do_step(t, h)?;
                 self.controller.do_step(t, h)?;
+                k += 1;
             }
             Ok(())
         })();
         self.plant.terminate();
         self.controller.terminate();
-        Ok((rec, result.err()))
+        Ok(result.err())
     }
 }

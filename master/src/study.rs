@@ -2,7 +2,8 @@
 //! parameters and connections, and the metrics of every case with their ratio to case (b).
 
 use crate::cosim::{standard_connections, ClosedLoop, Fmu, Record, Value};
-use std::path::PathBuf;
+use crate::report;
+use std::path::{Path, PathBuf};
 
 /// The cases of SPEC section 5.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -51,6 +52,14 @@ impl Case {
             .iter()
             .copied()
             .find(|c| c.letter() == l.to_ascii_lowercase())
+    }
+
+    /// The cases of a string of letters, e.g. "bcd".
+    pub fn parse_letters(letters: &str) -> Result<Vec<Case>, String> {
+        letters
+            .chars()
+            .map(|c| Case::from_letter(c).ok_or(format!("unknown case \"{c}\" (use a-j)")))
+            .collect()
     }
 
     pub fn label(self) -> &'static str {
@@ -279,18 +288,10 @@ pub fn run_case_keeping_partial(cfg: &StudyConfig, case: Case) -> Result<CaseOut
         &format!("controller({})", case.letter()),
         &cfg.controller_fmu,
     )?;
-    for (name, v) in &cfg.plant_parameters {
-        plant.set_parameter(name, *v)?;
-    }
-    for (name, v) in &setup.plant {
-        plant.set_parameter(name, *v)?;
-    }
-    for (name, v) in &cfg.controller_parameters {
-        ctrl.set_parameter(name, *v)?;
-    }
-    for (name, v) in &setup.controller {
-        ctrl.set_parameter(name, *v)?;
-    }
+    plant.set_parameters(&cfg.plant_parameters)?;
+    plant.set_parameters(&setup.plant)?;
+    ctrl.set_parameters(&cfg.controller_parameters)?;
+    ctrl.set_parameters(&setup.controller)?;
     let (to_ctrl, to_plant) = standard_connections(cfg.stories, setup.ideal_output);
     let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)?;
     let (p, c) = recorded(cfg.stories);
@@ -305,6 +306,11 @@ pub fn run_case_keeping_partial(cfg: &StudyConfig, case: Case) -> Result<CaseOut
         metrics,
         error: error.map(|e| format!("case ({}): {e}", case.letter())),
     })
+}
+
+/// The threads to run cases on: every core (2 when that cannot be found out).
+pub fn available_threads() -> usize {
+    std::thread::available_parallelism().map_or(2, |n| n.get())
 }
 
 /// Run `cases` on up to `threads` threads (each case loads its own FMU instances).
@@ -344,4 +350,74 @@ pub fn run_cases_with<T: Send>(
         out.extend(results);
     }
     out
+}
+
+/// `cosim study`: run `cases` on all cores and write into `out` each case's trajectories
+/// (`case_X.csv`, also the rows before a failure), `metrics.csv`, `summary.json` and the figures;
+/// print the tables (absolute and as ratios to case (b)). An error names every failed case.
+pub fn write_study(
+    cfg: &StudyConfig,
+    cases: &[Case],
+    motion_name: &str,
+    out: &Path,
+    decimation: usize,
+) -> Result<(), String> {
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    let t0 = std::time::Instant::now();
+    let results = run_cases_with(cfg, cases, available_threads(), run_case_keeping_partial);
+    let elapsed = t0.elapsed().as_secs_f64();
+    let mut ok = Vec::new();
+    let mut records = Vec::new();
+    let mut failed = Vec::new();
+    for (case, r) in results {
+        match r {
+            Ok(o) => {
+                let path = out.join(format!("case_{}.csv", case.letter()));
+                report::write_record_csv(&path, &o.record, decimation)?;
+                match o.error {
+                    None => {
+                        ok.push((case, o.metrics));
+                        records.push(o.record);
+                    }
+                    Some(e) => failed.push(format!(
+                        "{e}\n  (the {} rows recorded before the failure are in {})",
+                        o.record.rows.len(),
+                        path.display()
+                    )),
+                }
+            }
+            Err(e) => failed.push(e),
+        }
+    }
+    println!("Ground motion: {motion_name}");
+    println!("{}", report::table(&ok, false));
+    println!("Ratio to case (b):");
+    println!("{}", report::table(&ok, true));
+    report::write_metrics_csv(&out.join("metrics.csv"), &ok)?;
+    report::write_summary_json(
+        &out.join("summary.json"),
+        motion_name,
+        &[("elapsed_s".into(), format!("{elapsed}"))],
+        &ok,
+    )?;
+    let for_plots: Vec<_> = ok
+        .iter()
+        .zip(&records)
+        .map(|((c, m), r)| (*c, r, m))
+        .collect();
+    let plots = crate::plots::write_study_plots(out, motion_name, cfg.stories, &for_plots)?;
+    println!(
+        "plots: {}",
+        plots
+            .iter()
+            .map(|p| p.display().to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    println!("{} cases in {elapsed:.2} s; metrics in {1}/metrics.csv and {1}/summary.json, trajectories in {1}/case_*.csv", ok.len(), out.display());
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        Err(failed.join("\n"))
+    }
 }

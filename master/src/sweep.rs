@@ -230,6 +230,36 @@ pub fn sweep(
         .collect()
 }
 
+/// `cosim sweep`: the grid of `axes` over `motions` and `cases`, written to the CSV `out`, with a
+/// line saying how many runs took how long.
+pub fn write_sweep(
+    base: &StudyConfig,
+    motions: &[Motion],
+    axes: &[Axis],
+    cases: &[Case],
+    threads: usize,
+    out: &Path,
+) -> Result<(), String> {
+    let sets = parameter_grid(axes);
+    let t0 = std::time::Instant::now();
+    let rows = sweep(base, motions, &sets, cases, threads);
+    if let Some(dir) = out.parent() {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    write_csv(&rows, base.stories, out)?;
+    println!(
+        "{} runs ({} motions x {} parameter sets x {} cases) in {:.2} s; results in {}",
+        rows.len(),
+        motions.len(),
+        sets.len(),
+        cases.len(),
+        t0.elapsed().as_secs_f64(),
+        out.display()
+    );
+    Ok(())
+}
+
 fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
         format!("\"{}\"", s.replace('"', "\"\""))

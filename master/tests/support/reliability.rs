@@ -1,19 +1,14 @@
 //! Shared by `tests/reliability.rs`, `examples/soak.rs` and `examples/robustness.rs` (included
-//! with `#[path]`): a closed loop of the packed plant and controller FMUs written out step by step
-//! with `master::cosim::Fmu`, so that the measurements the controller gets can be corrupted
-//! (seeded Gaussian noise, a one-sample delay) on their way from the plant's outputs to the
-//! controller's inputs; the projection bounds of the adaptive estimates; resident memory; and the
-//! Bouc-Wen fit to the LuGre damper.
-//!
-//! The stepping order is the one of `ClosedLoop::run_keeping_partial` (SPEC section 4): at t_k set
-//! ag(t_k) on the plant, read the plant's outputs, set the controller's inputs from them (here:
-//! after noise / delay), read the controller's v, set it on the plant, record, then doStep the
-//! plant and the controller from t_k to t_k + h.
+//! with `#[path]`): a closed loop of the packed plant and controller FMUs through
+//! `master::cosim::ClosedLoop` whose measurements are corrupted (seeded Gaussian noise, a
+//! one-sample delay) on their way from the plant's outputs to the controller's inputs, by a
+//! `Measurement` hook inside the one stepping loop (SPEC section 4); the projection bounds of the
+//! adaptive estimates; resident memory; and the Bouc-Wen fit to the LuGre damper.
 
 #![allow(dead_code)]
 
-use master::cosim::{Fmu, Record, Value};
-use master::study::Case;
+use master::cosim::{ClosedLoop, Connection, Fmu, Measurement, Record, Sample, Value};
+use master::study::{recorded, Case};
 use semiactive::damper::fit::{simulate, DamperRecord};
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
 use std::path::PathBuf;
@@ -85,19 +80,6 @@ pub fn measured_names(n: usize) -> (Vec<String>, Vec<String>) {
     (from, to)
 }
 
-/// The plant and controller variables the metrics need (see `master::study::Metrics`).
-pub fn metric_names(n: usize) -> (Vec<String>, Vec<String>) {
-    let mut p: Vec<String> = Vec::new();
-    for s in ["x", "xd", "a", "drift"] {
-        p.extend((1..=n).map(|i| format!("{s}[{i}]")));
-    }
-    p.extend(["f", "z", "base_shear", "v", "f_act"].map(String::from));
-    let c = ["v", "f_d", "f_sa", "f_hat", "eps"]
-        .map(String::from)
-        .to_vec();
-    (p, c)
-}
-
 /// The adaptive estimates the controller outputs.
 pub const ESTIMATES: [&str; 10] = [
     "sigma0a_hat",
@@ -147,26 +129,46 @@ pub fn load_pair(spec: &LoopSpec, tag: &str) -> Result<(Fmu, Fmu), String> {
     let mut plant = Fmu::load(&format!("plant{tag}"), &fmu_path("IsolatedStructure"))?;
     let mut ctrl = Fmu::load(&format!("controller{tag}"), &fmu_path("MRDamperController"))?;
     let setup = spec.case.setup(V_MAX);
-    for (n, v) in &setup.plant {
-        plant.set_parameter(n, *v)?;
-    }
-    for (n, v) in &spec.plant_params {
-        plant.set_parameter(n, *v)?;
-    }
-    for (n, v) in &setup.controller {
-        ctrl.set_parameter(n, *v)?;
-    }
-    for (n, v) in &spec.ctrl_params {
-        ctrl.set_parameter(n, *v)?;
-    }
+    plant.set_parameters(&setup.plant)?;
+    plant.set_parameters(&spec.plant_params)?;
+    ctrl.set_parameters(&setup.controller)?;
+    ctrl.set_parameters(&spec.ctrl_params)?;
     Ok((plant, ctrl))
+}
+
+/// The measurement corruption of a [`LoopSpec`]: with `delay` the controller gets the previous
+/// point's values (at t = 0 the current ones), then noise of standard deviation
+/// `noise * noise_ref[j]` on measurement j.
+struct Corrupted {
+    noise: f64,
+    noise_ref: Vec<f64>,
+    rng: Gauss,
+    delay: bool,
+    previous: Vec<f64>,
+}
+
+impl Measurement for Corrupted {
+    fn measure(&mut self, k: usize, values: &mut [f64]) {
+        if self.delay {
+            if k == 0 {
+                self.previous.copy_from_slice(values);
+            }
+            for (y, p) in values.iter_mut().zip(&mut self.previous) {
+                std::mem::swap(y, p);
+            }
+        }
+        if self.noise > 0.0 {
+            for (y, r) in values.iter_mut().zip(&self.noise_ref) {
+                *y += self.noise * r * self.rng.sample();
+            }
+        }
+    }
 }
 
 /// Run `steps` communication points from t = 0; ag(t_k) = `ag[k % (ag.len() - 1)]` (the built-in
 /// random record is periodic with its duration, and its last sample repeats the first, so this
-/// tiles it seamlessly; pass `steps <= ag.len()` to use a record once). `on_step(k, plant values,
-/// controller values)` sees the true (uncorrupted) values of `plant_rec` and `ctrl_rec` at every
-/// point. The FMUs are terminated however the run ends.
+/// tiles it seamlessly; pass `steps <= ag.len()` to use a record once). `on_step` sees the true
+/// (uncorrupted) values of `plant_rec` and `ctrl_rec` at every point. The FMUs are terminated however the run ends.
 pub fn run_loop(
     spec: &LoopSpec,
     tag: &str,
@@ -174,109 +176,48 @@ pub fn run_loop(
     steps: usize,
     plant_rec: &[String],
     ctrl_rec: &[String],
-    mut on_step: impl FnMut(usize, &[f64], &[f64]) -> Result<(), String>,
+    on_step: impl FnMut(&Sample) -> Result<(), String>,
 ) -> Result<(), String> {
-    use fmi::schema::fmi2::Causality;
-    let (mut plant, mut ctrl) = load_pair(spec, tag)?;
-    let out = [Causality::Output];
-    let inp = [Causality::Input];
-    let any = [
-        Causality::Output,
-        Causality::Input,
-        Causality::Parameter,
-        Causality::CalculatedParameter,
-    ];
+    let (plant, ctrl) = load_pair(spec, tag)?;
+    // In the order of `noise_ref`: x[1..n], xd[1..n], f.
     let (from, to) = measured_names(STORIES);
-    let m_vr: Vec<u32> = from
+    let to_ctrl: Vec<Connection> = from
         .iter()
-        .map(|n| plant.real_vr(n, &out))
-        .collect::<Result<_, _>>()?;
-    let c_in: Vec<u32> = to
-        .iter()
-        .map(|n| ctrl.real_vr(n, &inp))
-        .collect::<Result<_, _>>()?;
-    let v_out = ctrl.real_vr("v", &out)?;
-    let v_in = plant.real_vr("v", &inp)?;
-    let ag_vr = plant.real_vr("ag", &inp)?;
-    let p_vrs: Vec<u32> = plant_rec
-        .iter()
-        .map(|n| plant.real_vr(n, &any))
-        .collect::<Result<_, _>>()?;
-    let c_vrs: Vec<u32> = ctrl_rec
-        .iter()
-        .map(|n| ctrl.real_vr(n, &any))
-        .collect::<Result<_, _>>()?;
-    if spec.noise > 0.0 && spec.noise_ref.len() != m_vr.len() {
+        .zip(&to)
+        .map(|(f, t)| Connection::new(f, t))
+        .collect();
+    if spec.noise > 0.0 && spec.noise_ref.len() != to_ctrl.len() {
         return Err(format!(
             "noise_ref has {} entries, expected {}",
             spec.noise_ref.len(),
-            m_vr.len()
+            to_ctrl.len()
         ));
     }
+    let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &[Connection::new("v", "v")])?;
+    lp.measurement = Some(Box::new(Corrupted {
+        noise: spec.noise,
+        noise_ref: spec.noise_ref.clone(),
+        rng: Gauss::new(spec.seed),
+        delay: spec.delay,
+        previous: vec![0.0; to_ctrl.len()],
+    }));
     let period = ag.len().saturating_sub(1).max(1);
-    let mut rng = Gauss::new(spec.seed);
-    let result = (|| -> Result<(), String> {
-        plant.initialize(0.0)?;
-        ctrl.initialize(0.0)?;
-        let mut meas = vec![0.0; m_vr.len()];
-        let mut prev = vec![0.0; m_vr.len()];
-        let mut fed = vec![0.0; m_vr.len()];
-        let mut v = [0.0];
-        let mut pv = vec![0.0; p_vrs.len()];
-        let mut cv = vec![0.0; c_vrs.len()];
-        for k in 0..steps {
-            let t = k as f64 * H;
-            let a = if k < ag.len() { ag[k] } else { ag[k % period] };
-            plant.set_reals(&[ag_vr], &[a], t)?;
-            plant.get_reals(&m_vr, &mut meas, t)?;
-            if k == 0 {
-                prev.copy_from_slice(&meas);
-            }
-            fed.copy_from_slice(if spec.delay { &prev } else { &meas });
-            if spec.noise > 0.0 {
-                for (y, r) in fed.iter_mut().zip(&spec.noise_ref) {
-                    *y += spec.noise * r * rng.sample();
-                }
-            }
-            prev.copy_from_slice(&meas);
-            ctrl.set_reals(&c_in, &fed, t)?;
-            ctrl.get_reals(&[v_out], &mut v, t)?;
-            plant.set_reals(&[v_in], &v, t)?;
-            plant.get_reals(&p_vrs, &mut pv, t)?;
-            ctrl.get_reals(&c_vrs, &mut cv, t)?;
-            on_step(k, &pv, &cv)?;
-            if k + 1 == steps {
-                break;
-            }
-            plant.do_step(t, H)?;
-            ctrl.do_step(t, H)?;
-        }
-        Ok(())
-    })();
-    plant.terminate();
-    ctrl.terminate();
-    result
+    let tiled = (0..steps).map(|k| if k < ag.len() { ag[k] } else { ag[k % period] });
+    let p: Vec<&str> = plant_rec.iter().map(String::as_str).collect();
+    let c: Vec<&str> = ctrl_rec.iter().map(String::as_str).collect();
+    match lp.run_each(tiled, H, &p, &c, 1, on_step)? {
+        None => Ok(()),
+        Some(e) => Err(e),
+    }
 }
 
-/// A run recorded into a `Record` with the columns `master::study::Metrics::from_record` reads.
+/// A run recorded into a `Record` with the columns of a study case (`master::study::recorded`).
 pub fn run_recorded(spec: &LoopSpec, tag: &str, ag: &[f64]) -> Result<Record, String> {
-    let (p, c) = metric_names(STORIES);
-    let columns = std::iter::once("time".to_string())
-        .chain(std::iter::once("ag".into()))
-        .chain(p.iter().map(|s| format!("plant.{s}")))
-        .chain(c.iter().map(|s| format!("ctrl.{s}")))
-        .collect();
-    let mut rec = Record {
-        columns,
-        rows: Vec::with_capacity(ag.len()),
-    };
-    run_loop(spec, tag, ag, ag.len(), &p, &c, |k, pv, cv| {
-        let mut row = Vec::with_capacity(2 + pv.len() + cv.len());
-        row.push(k as f64 * H);
-        row.push(ag[k]);
-        row.extend_from_slice(pv);
-        row.extend_from_slice(cv);
-        rec.rows.push(row);
+    let (p, c) = recorded(STORIES);
+    let mut rec = Record::new(&p, &c);
+    rec.rows.reserve(ag.len());
+    run_loop(spec, tag, ag, ag.len(), &p, &c, |s| {
+        rec.push(s);
         Ok(())
     })?;
     Ok(rec)
@@ -380,7 +321,7 @@ pub fn soak(
         ..LoopSpec::nominal()
     };
     let steps = minutes * 60_000 + 1;
-    let (p, _) = metric_names(STORIES);
+    let (p, _) = recorded(STORIES);
     let c: Vec<String> = ["v", "f_d", "f_hat"]
         .iter()
         .map(|s| s.to_string())
@@ -402,7 +343,8 @@ pub fn soak(
     let (mut peak_x1, mut peak_a) = (0.0f64, 0.0f64);
     let mut rss = vec![];
     let start = std::time::Instant::now();
-    run_loop(&spec, "-soak", ag, steps, &p, &c, |k, pv, cv| {
+    run_loop(&spec, "-soak", ag, steps, &p, &c, |s| {
+        let (k, pv, cv) = (s.k, s.plant, s.controller);
         if !pv.iter().chain(cv).all(|v| v.is_finite()) {
             non_finite += 1;
         }
@@ -539,16 +481,26 @@ const FIT_ALPHA: f64 = 0.08839;
 const FIT_SHAPE: f64 = 0.0078125;
 const FIT_ETA: f64 = 11.31;
 
-/// RMS(f_BW - f_LuGre) / RMS(f_LuGre) of `scale` on `hist` (the force scale as given).
-pub fn bouc_wen_error(scale: BwScale, hist: &DamperRecord) -> Result<f64, String> {
-    let lugre = simulate(
+/// The plant's LuGre damper (Table I converged values) driven by `hist`: the force to fit.
+fn lugre_force(hist: &DamperRecord) -> Result<Vec<f64>, String> {
+    simulate(
         &Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
         hist,
         V_MAX,
         1e-8,
         1e-10,
-    )?;
-    let bw = simulate(&Damper::BoucWen(scale.params()), hist, V_MAX, 1e-6, 1e-9)?;
+    )
+}
+
+/// Bouc-Wen damper with `params` driven by `hist`.
+fn bouc_wen_force(params: BoucWenParams, hist: &DamperRecord) -> Result<Vec<f64>, String> {
+    simulate(&Damper::BoucWen(params), hist, V_MAX, 1e-6, 1e-9)
+}
+
+/// RMS(f_BW - f_LuGre) / RMS(f_LuGre) of `scale` on `hist` (the force scale as given).
+pub fn bouc_wen_error(scale: BwScale, hist: &DamperRecord) -> Result<f64, String> {
+    let lugre = lugre_force(hist)?;
+    let bw = bouc_wen_force(scale.params(), hist)?;
     let se: f64 = bw.iter().zip(&lugre).map(|(a, b)| (a - b).powi(2)).sum();
     let sf: f64 = lugre.iter().map(|b| b * b).sum();
     Ok((se / sf).sqrt())
@@ -585,24 +537,12 @@ pub fn damper_history(rec: &Record, seed: u64) -> DamperRecord {
 /// coordinate descent on log-spaced grids (factor-2 steps until a pass over the four brings no
 /// improvement, then sqrt 2 steps likewise), a coarse search.
 pub fn fit_bouc_wen(hist: &DamperRecord) -> Result<BoucWenFit, String> {
-    let lugre = simulate(
-        &Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
-        hist,
-        V_MAX,
-        1e-8,
-        1e-10,
-    )?;
+    let lugre = lugre_force(hist)?;
     let rms_l = (lugre.iter().map(|f| f * f).sum::<f64>() / lugre.len() as f64).sqrt();
     let mut evaluations = 0usize;
     let mut eval = |sc: BwScale| -> Result<(f64, f64), String> {
         evaluations += 1;
-        let f1 = simulate(
-            &Damper::BoucWen(BwScale { force: 1.0, ..sc }.params()),
-            hist,
-            V_MAX,
-            1e-6,
-            1e-9,
-        )?;
+        let f1 = bouc_wen_force(BwScale { force: 1.0, ..sc }.params(), hist)?;
         let num: f64 = f1.iter().zip(&lugre).map(|(a, b)| a * b).sum();
         let den: f64 = f1.iter().map(|a| a * a).sum();
         let s = if den > 0.0 { num / den } else { 0.0 };
