@@ -22,6 +22,7 @@
 
 use crate::cosim::{ClosedLoop, Connection, Fmu, Record, Value};
 use crate::study::{recorded, Case, ALL_CASES};
+use fmi::schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariable, ScalarVariableElement};
 use roxmltree::Node;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
@@ -76,15 +77,6 @@ pub struct Written {
     pub entries: Vec<String>,
 }
 
-/// A variable of a modelDescription.xml: name, causality, type element (Real, Integer, ...), start.
-#[derive(Clone, Debug)]
-struct MdVar {
-    name: String,
-    causality: String,
-    kind: String,
-    start: Option<String>,
-}
-
 fn read_zip_entry(zip_path: &Path, entry: &str) -> Result<Vec<u8>, String> {
     let f = std::fs::File::open(zip_path)
         .map_err(|e| format!("cannot open {}: {e}", zip_path.display()))?;
@@ -104,25 +96,25 @@ fn zip_entry_text(zip_path: &Path, entry: &str) -> Result<String, String> {
         .map_err(|e| format!("{}: {entry} is not UTF-8: {e}", zip_path.display()))
 }
 
-fn model_variables(fmu: &Path) -> Result<Vec<MdVar>, String> {
+/// The variables of the FMU at `fmu`, read with the `fmi` crate's modelDescription parser straight
+/// from the archive (nothing is extracted).
+fn model_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
     let text = zip_entry_text(fmu, "modelDescription.xml")?;
-    let doc = roxmltree::Document::parse(&text)
+    let md: Fmi2ModelDescription = text
+        .parse()
         .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
-    Ok(doc
-        .descendants()
-        .filter(|n| n.has_tag_name("ScalarVariable"))
-        .map(|n| {
-            let ty = n.children().find(|c| c.is_element());
-            MdVar {
-                name: n.attribute("name").unwrap_or_default().to_string(),
-                causality: n.attribute("causality").unwrap_or("local").to_string(),
-                kind: ty
-                    .map(|t| t.tag_name().name().to_string())
-                    .unwrap_or_default(),
-                start: ty.and_then(|t| t.attribute("start")).map(str::to_string),
-            }
-        })
-        .collect())
+    Ok(md.model_variables.variables)
+}
+
+/// The name of a variable's type element (Real, Integer, ...).
+fn type_name(v: &ScalarVariable) -> &'static str {
+    match v.elem {
+        ScalarVariableElement::Real(_) => "Real",
+        ScalarVariableElement::Integer(_) => "Integer",
+        ScalarVariableElement::Boolean(_) => "Boolean",
+        ScalarVariableElement::String => "String",
+        ScalarVariableElement::Enumeration => "Enumeration",
+    }
 }
 
 fn xml_escape(s: &str) -> String {
@@ -186,8 +178,8 @@ pub fn ssv_text(
 /// The SSD text of one connection variant: `to_plant` is the controller output driving the plant
 /// ("v" into `v`, or "f_d" / "f_sa" into `f_act`), `binding` the bound `.ssv`.
 fn ssd_text(
-    plant: &[MdVar],
-    ctrl: &[MdVar],
+    plant: &[ScalarVariable],
+    ctrl: &[ScalarVariable],
     stories: usize,
     to_plant: Option<&str>,
     binding: &str,
@@ -210,32 +202,43 @@ fn ssd_text(
             xml_escape(name)
         )
     };
-    let kind_of = |vars: &[MdVar], name: &str, causality: &str| -> Result<String, String> {
+    let kind_of = |vars: &[ScalarVariable],
+                   name: &str,
+                   causality: Causality|
+     -> Result<&'static str, String> {
         vars.iter()
             .find(|v| v.name == name && v.causality == causality)
-            .map(|v| v.kind.clone())
+            .map(type_name)
             .ok_or_else(|| format!("the FMU has no {causality} named \"{name}\""))
     };
     // Plant: inputs that are connected (FMPy requires every declared input to be connected),
     // every output (FMPy records declared connectors only).
     let mut p = String::new();
-    p.push_str(&connector("ag", "input", &kind_of(plant, "ag", "input")?));
-    p.push_str(&connector(p_in, "input", &kind_of(plant, p_in, "input")?));
-    for v in plant.iter().filter(|v| v.causality == "output") {
-        p.push_str(&connector(&v.name, "output", &v.kind));
+    p.push_str(&connector(
+        "ag",
+        "input",
+        kind_of(plant, "ag", Causality::Input)?,
+    ));
+    p.push_str(&connector(
+        p_in,
+        "input",
+        kind_of(plant, p_in, Causality::Input)?,
+    ));
+    for v in plant.iter().filter(|v| v.causality == Causality::Output) {
+        p.push_str(&connector(&v.name, "output", type_name(v)));
     }
     let mut c = String::new();
     for cn in &to_ctrl {
         c.push_str(&connector(
             &cn.to,
             "input",
-            &kind_of(ctrl, &cn.to, "input")?,
+            kind_of(ctrl, &cn.to, Causality::Input)?,
         ));
     }
-    for v in ctrl.iter().filter(|v| v.causality == "output") {
-        c.push_str(&connector(&v.name, "output", &v.kind));
+    for v in ctrl.iter().filter(|v| v.causality == Causality::Output) {
+        c.push_str(&connector(&v.name, "output", type_name(v)));
     }
-    kind_of(ctrl, c_out, "output")?;
+    kind_of(ctrl, c_out, Causality::Output)?;
     let mut conns = String::new();
     let conn = |se: Option<&str>, sc: &str, ee: &str, ec: &str| {
         let se = se
@@ -289,7 +292,7 @@ pub fn write_ssp(out: &Path, opts: &WriteOptions) -> Result<Written, String> {
         .take_while(|i| {
             plant
                 .iter()
-                .any(|v| v.name == format!("x[{i}]") && v.causality == "output")
+                .any(|v| v.name == format!("x[{i}]") && v.causality == Causality::Output)
         })
         .count();
     if stories == 0 {
@@ -309,8 +312,10 @@ pub fn write_ssp(out: &Path, opts: &WriteOptions) -> Result<Written, String> {
         _ => ctrl
             .iter()
             .find(|v| v.name == "vMax")
-            .and_then(|v| v.start.as_deref())
-            .and_then(|s| s.parse().ok())
+            .and_then(|v| match &v.elem {
+                ScalarVariableElement::Real(r) => r.start,
+                _ => None,
+            })
             .unwrap_or(1.25),
     };
     let mut files: Vec<(String, Vec<u8>, bool)> = Vec::new();
@@ -801,14 +806,10 @@ pub fn run_ssp(path: &Path, selection: &str, ag: &[f64], h: f64) -> Result<Recor
         }
         let ctrl = fmus.pop().unwrap();
         let plant = fmus.pop().unwrap();
-        let n = (1..).take_while(|i| plant.has(&format!("x[{i}]"))).count();
-        let (pr0, cr0) = recorded(n);
+        let (pr0, cr0) = recorded(plant.stories());
         let mut pr: Vec<String> = pr0.into_iter().filter(|s| plant.has(s)).collect();
         let mut cr: Vec<String> = cr0.into_iter().filter(|s| ctrl.has(s)).collect();
-        let any = [
-            fmi::schema::fmi2::Causality::Output,
-            fmi::schema::fmi2::Causality::Input,
-        ];
+        let any = [Causality::Output, Causality::Input];
         for (list, fmu, comp) in [(&mut pr, &plant, pc), (&mut cr, &ctrl, cc)] {
             for (name, _) in &comp.connectors {
                 if !list.contains(name) && fmu.real_vr(name, &any).is_ok() {
