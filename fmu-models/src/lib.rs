@@ -61,13 +61,19 @@ const fn unit(name: &'static str, kg: i32, m: i32, s: i32, a: i32) -> Unit {
     Unit { name, kg, m, s, a }
 }
 
+/// The structure description (N, default m, k, c) inside the resources folder of the plant and
+/// controller FMUs.
+pub const STRUCTURE_RESOURCE: &str = "structure.toml";
+
 /// The structure description in an FMU's resources folder, or the built-in four-story model.
 pub fn structure_from_resources(
     resources: Option<&std::path::Path>,
-    file: &str,
 ) -> Result<semiactive::structure::StructureFile, String> {
     use semiactive::structure::StructureFile;
-    match resources.map(|r| r.join(file)).filter(|p| p.exists()) {
+    match resources
+        .map(|r| r.join(STRUCTURE_RESOURCE))
+        .filter(|p| p.exists())
+    {
         Some(path) => {
             let text = std::fs::read_to_string(&path)
                 .map_err(|e| format!("cannot read {}: {e}", path.display()))?;

@@ -23,7 +23,7 @@ use std::path::Path;
 use variables::Layout;
 
 pub const MODEL_IDENTIFIER: &str = "MRDamperController";
-pub const STRUCTURE_RESOURCE: &str = "structure.toml";
+pub use crate::STRUCTURE_RESOURCE;
 
 #[derive(Clone)]
 pub struct MrDamperControllerFmu {
@@ -130,7 +130,7 @@ impl Model for MrDamperControllerFmu {
     type Running = MrDamperController;
 
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
-        let structure = crate::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
+        let structure = crate::structure_from_resources(resources)?;
         Ok(Self::new(&structure))
     }
 

@@ -15,8 +15,7 @@ use std::path::Path;
 use variables::Layout;
 
 pub const MODEL_IDENTIFIER: &str = "IsolatedStructure";
-/// The structure description inside the FMU's resources folder.
-pub const STRUCTURE_RESOURCE: &str = "structure.toml";
+pub use crate::STRUCTURE_RESOURCE;
 
 #[derive(Clone)]
 pub struct IsolatedStructureFmu {
@@ -95,7 +94,7 @@ impl Model for IsolatedStructureFmu {
     type Running = Running;
 
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
-        let structure = crate::structure_from_resources(resources, STRUCTURE_RESOURCE)?;
+        let structure = crate::structure_from_resources(resources)?;
         Ok(Self::new(&structure))
     }
 
