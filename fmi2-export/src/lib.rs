@@ -1,9 +1,11 @@
 //! An FMI 2.0 Co-Simulation export layer that knows nothing of buildings.
 //!
-//! A model implements [`Model`] (its physics behind a variable table); the [`export_fmi2_cs!`]
-//! macro, invoked once in a thin cdylib crate, generates the 34 C entry points of an FMI 2.0
-//! Co-Simulation FMU. Those call the generic functions of [`ffi`], which check their arguments
-//! and the state machine in [`instance`], catch panics, and hand the model plain Rust slices.
+//! A model declares its variables in one [`layout!`] list (a [`VariableTable`] and the typed
+//! [`Vr`] value references it reads and writes through [`Values`]) and implements [`Model`] (its
+//! physics); the [`export_fmi2_cs!`] macro, invoked once in a thin cdylib crate, generates the 34
+//! C entry points of an FMI 2.0 Co-Simulation FMU. Those call the generic functions of [`ffi`],
+//! which check their arguments and the state machine in [`instance`], catch panics, and hand the
+//! model its value vector. `examples/gain_integrator.rs` is the smallest complete model.
 //!
 //! Why not the `fmi-export` crate: it targets FMI 3.0 only; FMPy, OpenModelica and the tools this
 //! project is for import FMI 2.0, so the 2.0 plumbing is written here.

@@ -1,11 +1,13 @@
 //! The models behind the FMUs. Each module joins a model of the `semiactive` crate to the
-//! `fmi2-export` layer through one variable table: [`plant`] is `IsolatedStructure`,
-//! [`controller`] is `MRDamperController`,
-//! [`damper`] is `MRDamper` (the damper alone).
+//! `fmi2-export` layer through one variable table (`variables.rs`, a `layout!`): [`plant`] is
+//! `IsolatedStructure` ([`plant::IsolatedStructureFmu`]), [`controller`] is `MRDamperController`
+//! ([`controller::MrDamperControllerFmu`]), [`damper`] is `MRDamper`, the damper alone
+//! ([`damper::MrDamperFmu`]). [`damper_parameters`] are the damper parameters the plant and
+//! `MRDamper` share, [`selector`] the FMU side of the enum tables, [`UNITS`] the unit registry.
 //!
-//! The C entry points are not here: each FMU's thin cdylib crate (`plant-fmu/`, `controller-fmu/`,
-//! `damper-fmu/`) exports them with `export_fmi2_cs!`, so that tools linking several models (the packer) do not
-//! get the same `fmi2*` symbol twice.
+//! The C entry points are not here: each FMU's thin cdylib crate (`plant-fmu/`,
+//! `controller-fmu/`, `damper-fmu/`) exports them with `export_fmi2_cs!`, so that tools linking
+//! several models (the packer) do not get the same `fmi2*` symbol twice.
 
 pub mod controller;
 pub mod damper;
