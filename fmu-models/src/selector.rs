@@ -62,3 +62,41 @@ impl<S: Selector> Selection<S> {
             .ok_or_else(|| not_allowed(S::VARIABLE, index, &self.items))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use semiactive::damper::DamperModel;
+
+    #[test]
+    fn a_selection_declares_checks_and_refuses_from_its_items_only() {
+        let models = Selection::<DamperModel>::all("T", "d").without(DamperModel::None);
+        let ty = models.enumeration_type();
+        assert_eq!(ty.items.iter().map(|i| i.1).collect::<Vec<_>>(), [1, 2]);
+        let mut t = VariableTable::new();
+        let vr = models.parameter(&mut t, "Damper model", DamperModel::LuGre);
+        let var = t.get(vr.0).unwrap();
+        assert_eq!(var.name, "damperModel");
+        assert_eq!(
+            var.description,
+            "Damper model: 1 modified LuGre, 2 Spencer Bouc-Wen"
+        );
+        assert_eq!(
+            (var.start, var.min, var.max),
+            (Some(1.0), Some(1.0), Some(2.0))
+        );
+        let mut values = t.start_values();
+        assert_eq!(models.read(&values, vr), Ok(DamperModel::LuGre));
+        values[vr] = 2.0;
+        assert_eq!(models.read(&values, vr), Ok(DamperModel::BoucWen));
+        // "none" is a DamperModel, but not one this selection accepts.
+        values[vr] = 0.0;
+        let e = models.read(&values, vr).unwrap_err();
+        assert!(
+            e.contains("\"damperModel\" = 0")
+                && e.contains("1 modified LuGre")
+                && !e.contains("none"),
+            "{e}"
+        );
+    }
+}
