@@ -17,7 +17,7 @@ pub struct RunOptions {
     pub controller_parameters: Vec<(String, Value)>,
     /// `FROM=TO` connections (see [`parse_connection`]); empty: the SPEC section 4 ones.
     pub connections: Vec<String>,
-    /// `plant.NAME` / `ctrl.NAME`; empty: x[i], a[i], f of the plant, v and f_d of the controller.
+    /// `plant.NAME` / `ctrl.NAME`; empty: `x[i]`, `a[i]`, `f` of the plant, `v`, `f_d` of the controller.
     pub record: Vec<String>,
     /// Keep every n-th communication point.
     pub decimation: usize,

@@ -1,0 +1,176 @@
+//! SSP 1.0 archives (System Structure and Parameterization, `.ssp`) of the coupled system.
+//!
+//! [`write_ssp`] packs the plant and controller FMUs with an SSD per connection variant and one
+//! parameter set (`.ssv`) per study case:
+//!
+//! ```text
+//! SystemStructure.ssd        plant + ctrl, SPEC 4 connections (ctrl.v -> plant.v), binds case (d)
+//! IdealActive.ssd            the same with ctrl.f_d -> plant.f_act (case (i))
+//! IdealSemiActive.ssd        the same with ctrl.f_sa -> plant.f_act (case (j))
+//! resources/IsolatedStructure.fmu, resources/MRDamperController.fmu
+//! resources/case_a.ssv ... resources/case_j.ssv   system-level names: plant.damperModel, ctrl.forceLaw, ...
+//! ```
+//!
+//! The ground acceleration enters through the system's input connector `ag` -> `plant.ag`.
+//!
+//! [`read_ssp`] parses an archive (the SSD, its parameter bindings, inline or in `.ssv` files)
+//! into a [`SspSystem`], and [`run_ssp`] runs it with [`crate::cosim::ClosedLoop`] in the order of SPEC
+//! section 4. Only what that master can run is accepted: one flat system of two FMU components,
+//! one system input connected to the plant's `ag`, plant <-> controller connections without
+//! transformations, and parameter values of type Real, Integer or Boolean; anything else is
+//! refused with a message rather than ignored.
+//!
+//! One file per concern: `write.rs` (the archive writer), `read.rs` (the SSD and SSV reader),
+//! `run.rs` (the runner).
+
+mod read;
+mod run;
+mod write;
+
+pub use read::{read_ssp, SspComponent, SspConnection, SspSystem};
+pub use run::run_ssp;
+pub use write::{ssv_text, write_ssp, WriteOptions, Written};
+
+use crate::study::Case;
+use std::io::Read;
+use std::path::Path;
+
+pub const SSD_DEFAULT: &str = "SystemStructure.ssd";
+pub const SSD_IDEAL_ACTIVE: &str = "IdealActive.ssd";
+pub const SSD_IDEAL_SEMI_ACTIVE: &str = "IdealSemiActive.ssd";
+/// Component names in the SSD (also the prefixes of the parameter names in the `.ssv` files).
+pub const PLANT: &str = "plant";
+pub const CONTROLLER: &str = "ctrl";
+pub const PLANT_SOURCE: &str = "resources/IsolatedStructure.fmu";
+pub const CONTROLLER_SOURCE: &str = "resources/MRDamperController.fmu";
+/// The system's name (and the archive's default file stem).
+pub const SYSTEM_NAME: &str = "IsolatedBuilding";
+
+pub(crate) const NS_SSD: &str = "http://ssp-standard.org/SSP1/SystemStructureDescription";
+pub(crate) const NS_SSC: &str = "http://ssp-standard.org/SSP1/SystemStructureCommon";
+pub(crate) const NS_SSV: &str = "http://ssp-standard.org/SSP1/SystemStructureParameterValues";
+
+/// The SSD of a case's connection variant (`ideal` = [`crate::study::CaseSetup::ideal_output`]).
+pub fn ssd_for(ideal: Option<&str>) -> &'static str {
+    match ideal {
+        None => SSD_DEFAULT,
+        Some("f_d") => SSD_IDEAL_ACTIVE,
+        Some(_) => SSD_IDEAL_SEMI_ACTIVE,
+    }
+}
+
+/// The archive entry of a case's parameter set.
+pub fn ssv_for(case: Case) -> String {
+    format!("resources/case_{}.ssv", case.letter())
+}
+
+pub(crate) fn read_zip_entry(zip_path: &Path, entry: &str) -> Result<Vec<u8>, String> {
+    let f = std::fs::File::open(zip_path)
+        .map_err(|e| format!("cannot open {}: {e}", zip_path.display()))?;
+    let mut z = zip::ZipArchive::new(f)
+        .map_err(|e| format!("{} is not a zip archive: {e}", zip_path.display()))?;
+    let mut file = z
+        .by_name(entry)
+        .map_err(|e| format!("{}: no entry {entry}: {e}", zip_path.display()))?;
+    let mut buf = Vec::new();
+    file.read_to_end(&mut buf)
+        .map_err(|e| format!("{}: reading {entry}: {e}", zip_path.display()))?;
+    Ok(buf)
+}
+
+pub(crate) fn zip_entry_text(zip_path: &Path, entry: &str) -> Result<String, String> {
+    String::from_utf8(read_zip_entry(zip_path, entry)?)
+        .map_err(|e| format!("{}: {entry} is not UTF-8: {e}", zip_path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::read::parameter_set;
+    use super::*;
+    use crate::cosim::Value;
+    use crate::study::{run_case, StudyConfig};
+    use std::path::PathBuf;
+
+    fn fmu(name: &str) -> PathBuf {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../target/fmu")
+            .join(format!("{name}.fmu"));
+        assert!(
+            p.exists(),
+            "{} is missing: run `cargo run --release -p packer` first",
+            p.display()
+        );
+        p
+    }
+
+    #[test]
+    fn parameter_set_round_trip() {
+        let ps = vec![
+            ("plant.damperModel".to_string(), Value::Integer(1)),
+            ("plant.isolationLocked".into(), Value::Boolean(false)),
+            ("ctrl.rho".into(), Value::Real(0.1)),
+            ("ctrl.tiny".into(), Value::Real(1e-300)),
+            ("a&b".into(), Value::Real(-36.2)),
+        ];
+        let text = ssv_text("s", "x < y", &ps).unwrap();
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        assert_eq!(parameter_set(doc.root_element(), "test").unwrap(), ps);
+        assert!(ssv_text("s", "", &[("x".into(), Value::Real(f64::NAN))]).is_err());
+    }
+
+    #[test]
+    fn archive_runs_like_the_study() {
+        let (plant, ctrl) = (fmu("IsolatedStructure"), fmu("MRDamperController"));
+        let out = std::env::temp_dir().join(format!("ssp-unit-{}.ssp", std::process::id()));
+        let opts = WriteOptions {
+            plant_fmu: plant.clone(),
+            controller_fmu: ctrl.clone(),
+            stop_time: 1.0,
+            ..Default::default()
+        };
+        let w = write_ssp(&out, &opts).unwrap();
+        assert_eq!(w.stories, 4);
+        let sys = read_ssp(&out, "").unwrap();
+        assert_eq!(sys.parameter_sources, vec![ssv_for(Case::D)]);
+        assert_eq!(
+            sys.inputs,
+            vec![("ag".to_string(), PLANT.to_string(), "ag".to_string())]
+        );
+        assert_eq!(sys.connections.len(), 2 * 4 + 2);
+        assert_eq!(read_ssp(&out, "i").unwrap().ssd, SSD_IDEAL_ACTIVE);
+        assert!(read_ssp(&out, "z").is_err() && read_ssp(&out, "resources/none.ssv").is_err());
+        let h = 1e-3;
+        let ag: Vec<f64> = semiactive::excitation::BandLimitedRandom {
+            seed: 7,
+            rms: 0.5,
+            duration: 0.3,
+            dt: h,
+            ..Default::default()
+        }
+        .samples();
+        let cfg = StudyConfig {
+            plant_fmu: plant,
+            controller_fmu: ctrl,
+            stories: 4,
+            ag: ag.clone(),
+            h,
+            plant_parameters: vec![],
+            controller_parameters: vec![],
+            v_max: w.v_max,
+        };
+        for case in [Case::A, Case::D, Case::E, Case::J] {
+            let (want, _) = run_case(&cfg, case).unwrap();
+            let got = run_ssp(&out, &case.letter().to_string(), &ag, h).unwrap();
+            assert_eq!(got.rows.len(), want.rows.len());
+            for c in &want.columns {
+                assert_eq!(
+                    got.column(c),
+                    want.column(c),
+                    "case ({}) column {c}",
+                    case.letter()
+                );
+            }
+        }
+        std::fs::remove_file(&out).unwrap();
+    }
+}

@@ -1,0 +1,367 @@
+//! The archive writer: three SSD variants, both FMUs, one parameter set per study case.
+
+use super::{
+    ssd_for, ssv_for, zip_entry_text, CONTROLLER, CONTROLLER_SOURCE, NS_SSC, NS_SSD, NS_SSV, PLANT,
+    PLANT_SOURCE, SSD_DEFAULT, SSD_IDEAL_ACTIVE, SSD_IDEAL_SEMI_ACTIVE, SYSTEM_NAME,
+};
+use crate::cosim::Value;
+use crate::study::{Case, ALL_CASES};
+use fmi::schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariable, ScalarVariableElement};
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// What goes into the archive besides the FMUs' own defaults.
+#[derive(Clone, Debug, Default)]
+pub struct WriteOptions {
+    pub plant_fmu: PathBuf,
+    pub controller_fmu: PathBuf,
+    /// Put into every case's parameter set before the case's own settings (like `--param`).
+    pub plant_parameters: Vec<(String, Value)>,
+    /// Likewise for the controller (like `--ctrl`).
+    pub controller_parameters: Vec<(String, Value)>,
+    /// DefaultExperiment stopTime [s].
+    pub stop_time: f64,
+}
+
+/// What [`write_ssp`] wrote.
+#[derive(Clone, Debug)]
+pub struct Written {
+    pub stories: usize,
+    pub v_max: f64,
+    pub entries: Vec<String>,
+}
+
+/// The variables of the FMU at `fmu`, read with the `fmi` crate's modelDescription parser straight
+/// from the archive (nothing is extracted).
+fn model_variables(fmu: &Path) -> Result<Vec<ScalarVariable>, String> {
+    let text = zip_entry_text(fmu, "modelDescription.xml")?;
+    let md: Fmi2ModelDescription = text
+        .parse()
+        .map_err(|e| format!("{}: modelDescription.xml: {e}", fmu.display()))?;
+    Ok(md.model_variables.variables)
+}
+
+/// The name of a variable's type element (Real, Integer, ...).
+fn type_name(v: &ScalarVariable) -> &'static str {
+    match v.elem {
+        ScalarVariableElement::Real(_) => "Real",
+        ScalarVariableElement::Integer(_) => "Integer",
+        ScalarVariableElement::Boolean(_) => "Boolean",
+        ScalarVariableElement::String => "String",
+        ScalarVariableElement::Enumeration => "Enumeration",
+    }
+}
+
+fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&apos;")
+}
+
+fn real_text(x: f64) -> Result<String, String> {
+    if !x.is_finite() {
+        return Err(format!("parameter value {x} is not finite"));
+    }
+    Ok(ryu::Buffer::new().format_finite(x).to_string())
+}
+
+/// Keep the last value of each name, at the position of its first appearance.
+fn dedup(list: Vec<(String, Value)>) -> Vec<(String, Value)> {
+    let mut out: Vec<(String, Value)> = Vec::new();
+    for (n, v) in list {
+        match out.iter_mut().find(|(m, _)| *m == n) {
+            Some(e) => e.1 = v,
+            None => out.push((n, v)),
+        }
+    }
+    out
+}
+
+/// The `.ssv` text of a parameter set.
+pub fn ssv_text(
+    name: &str,
+    description: &str,
+    parameters: &[(String, Value)],
+) -> Result<String, String> {
+    let mut s = String::new();
+    s.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+    s.push_str(&format!(
+        "<ssv:ParameterSet xmlns:ssv=\"{NS_SSV}\" version=\"1.0\" name=\"{}\" description=\"{}\">\n  <ssv:Parameters>\n",
+        xml_escape(name),
+        xml_escape(description)
+    ));
+    for (n, v) in parameters {
+        let value = match v {
+            Value::Real(x) => format!(
+                "<ssv:Real value=\"{}\"/>",
+                real_text(*x).map_err(|e| format!("{n}: {e}"))?
+            ),
+            Value::Integer(i) => format!("<ssv:Integer value=\"{i}\"/>"),
+            Value::Boolean(b) => format!("<ssv:Boolean value=\"{b}\"/>"),
+        };
+        s.push_str(&format!(
+            "    <ssv:Parameter name=\"{}\">{value}</ssv:Parameter>\n",
+            xml_escape(n)
+        ));
+    }
+    s.push_str("  </ssv:Parameters>\n</ssv:ParameterSet>\n");
+    Ok(s)
+}
+
+/// The SSD text of one connection variant: `to_plant` is the controller output driving the plant
+/// ("v" into `v`, or "f_d" / "f_sa" into `f_act`), `binding` the bound `.ssv`.
+fn ssd_text(
+    plant: &[ScalarVariable],
+    ctrl: &[ScalarVariable],
+    stories: usize,
+    to_plant: Option<&str>,
+    binding: &str,
+    stop_time: f64,
+    description: &str,
+) -> Result<String, String> {
+    let (c_out, p_in) = match to_plant {
+        None => ("v", "v"),
+        Some(o) => (o, "f_act"),
+    };
+    let (to_ctrl, _) = crate::cosim::standard_connections(stories, None);
+    let connector = |name: &str, kind: &str, ty: &str| {
+        let ty = match ty {
+            "Real" | "Integer" | "Boolean" | "String" => format!("<ssc:{ty}/>"),
+            "Enumeration" => String::new(), // would need a name; the FMU's type applies
+            _ => String::new(),
+        };
+        format!(
+            "          <ssd:Connector name=\"{}\" kind=\"{kind}\">{ty}</ssd:Connector>\n",
+            xml_escape(name)
+        )
+    };
+    let kind_of = |vars: &[ScalarVariable],
+                   name: &str,
+                   causality: Causality|
+     -> Result<&'static str, String> {
+        vars.iter()
+            .find(|v| v.name == name && v.causality == causality)
+            .map(type_name)
+            .ok_or_else(|| format!("the FMU has no {causality} named \"{name}\""))
+    };
+    // Plant: inputs that are connected (FMPy requires every declared input to be connected),
+    // every output (FMPy records declared connectors only).
+    let mut p = String::new();
+    p.push_str(&connector(
+        "ag",
+        "input",
+        kind_of(plant, "ag", Causality::Input)?,
+    ));
+    p.push_str(&connector(
+        p_in,
+        "input",
+        kind_of(plant, p_in, Causality::Input)?,
+    ));
+    for v in plant.iter().filter(|v| v.causality == Causality::Output) {
+        p.push_str(&connector(&v.name, "output", type_name(v)));
+    }
+    let mut c = String::new();
+    for cn in &to_ctrl {
+        c.push_str(&connector(
+            &cn.to,
+            "input",
+            kind_of(ctrl, &cn.to, Causality::Input)?,
+        ));
+    }
+    for v in ctrl.iter().filter(|v| v.causality == Causality::Output) {
+        c.push_str(&connector(&v.name, "output", type_name(v)));
+    }
+    kind_of(ctrl, c_out, Causality::Output)?;
+    let mut conns = String::new();
+    let conn = |se: Option<&str>, sc: &str, ee: &str, ec: &str| {
+        let se = se
+            .map(|e| format!(" startElement=\"{e}\""))
+            .unwrap_or_default();
+        format!("      <ssd:Connection{se} startConnector=\"{}\" endElement=\"{ee}\" endConnector=\"{}\"/>\n", xml_escape(sc), xml_escape(ec))
+    };
+    conns.push_str(&conn(None, "ag", PLANT, "ag"));
+    for cn in &to_ctrl {
+        conns.push_str(&conn(Some(PLANT), &cn.from, CONTROLLER, &cn.to));
+    }
+    conns.push_str(&conn(Some(CONTROLLER), c_out, PLANT, p_in));
+    Ok(format!(
+        r#"<?xml version="1.0" encoding="UTF-8"?>
+<ssd:SystemStructureDescription xmlns:ssc="{NS_SSC}" xmlns:ssd="{NS_SSD}" version="1.0" name="{SYSTEM_NAME}" generationTool="mr-isolation-fmu master (cosim)">
+  <ssd:System name="{SYSTEM_NAME}" description="{}">
+    <ssd:Connectors>
+      <ssd:Connector name="ag" kind="input" description="ground acceleration [m/s2]"><ssc:Real/></ssd:Connector>
+    </ssd:Connectors>
+    <ssd:ParameterBindings>
+      <ssd:ParameterBinding source="{binding}"/>
+    </ssd:ParameterBindings>
+    <ssd:Elements>
+      <ssd:Component name="{PLANT}" type="application/x-fmu-sharedlibrary" source="{PLANT_SOURCE}">
+        <ssd:Connectors>
+{p}        </ssd:Connectors>
+      </ssd:Component>
+      <ssd:Component name="{CONTROLLER}" type="application/x-fmu-sharedlibrary" source="{CONTROLLER_SOURCE}">
+        <ssd:Connectors>
+{c}        </ssd:Connectors>
+      </ssd:Component>
+    </ssd:Elements>
+    <ssd:Connections>
+{conns}    </ssd:Connections>
+  </ssd:System>
+  <ssd:DefaultExperiment startTime="0" stopTime="{}"/>
+</ssd:SystemStructureDescription>
+"#,
+        xml_escape(description),
+        real_text(stop_time)?
+    ))
+}
+
+/// Write the archive `out` from the packed FMUs: the three SSD variants, both FMUs and the
+/// parameter sets of the ten study cases (each: `opts`' parameters, then the case's settings of
+/// [`Case::setup`]).
+pub fn write_ssp(out: &Path, opts: &WriteOptions) -> Result<Written, String> {
+    let plant = model_variables(&opts.plant_fmu)?;
+    let ctrl = model_variables(&opts.controller_fmu)?;
+    let stories = (1..)
+        .take_while(|i| {
+            plant
+                .iter()
+                .any(|v| v.name == format!("x[{i}]") && v.causality == Causality::Output)
+        })
+        .count();
+    if stories == 0 {
+        return Err(format!(
+            "{} has no outputs x[1], x[2], ...: not an IsolatedStructure FMU",
+            opts.plant_fmu.display()
+        ));
+    }
+    let v_max = match opts
+        .controller_parameters
+        .iter()
+        .rev()
+        .find(|(k, _)| k == "vMax")
+    {
+        Some((_, Value::Real(x))) => *x,
+        Some((_, Value::Integer(i))) => *i as f64,
+        _ => ctrl
+            .iter()
+            .find(|v| v.name == "vMax")
+            .and_then(|v| match &v.elem {
+                ScalarVariableElement::Real(r) => r.start,
+                _ => None,
+            })
+            .unwrap_or(1.25),
+    };
+    let mut files: Vec<(String, Vec<u8>, bool)> = Vec::new();
+    let variants = [
+        (
+            None,
+            SSD_DEFAULT,
+            Case::D,
+            "SPEC 4 connections, ctrl.v -> plant.v",
+        ),
+        (
+            Some("f_d"),
+            SSD_IDEAL_ACTIVE,
+            Case::I,
+            "ideal active, ctrl.f_d -> plant.f_act",
+        ),
+        (
+            Some("f_sa"),
+            SSD_IDEAL_SEMI_ACTIVE,
+            Case::J,
+            "ideal semi-active, ctrl.f_sa -> plant.f_act",
+        ),
+    ];
+    for (ideal, name, case, what) in variants {
+        let d = format!("Base-isolated {stories}-story shear building with an MR damper and its controller ({what}); ground acceleration into the system input ag");
+        let text = ssd_text(
+            &plant,
+            &ctrl,
+            stories,
+            ideal,
+            &ssv_for(case),
+            opts.stop_time,
+            &d,
+        )
+        .map_err(|e| format!("{name}: {e}"))?;
+        files.push((name.to_string(), text.into_bytes(), true));
+    }
+    for (src, entry) in [
+        (&opts.plant_fmu, PLANT_SOURCE),
+        (&opts.controller_fmu, CONTROLLER_SOURCE),
+    ] {
+        let bytes =
+            std::fs::read(src).map_err(|e| format!("cannot read {}: {e}", src.display()))?;
+        files.push((entry.to_string(), bytes, false));
+    }
+    for case in ALL_CASES {
+        let setup = case.setup(v_max);
+        let mut ps: Vec<(String, Value)> = Vec::new();
+        ps.extend(
+            opts.plant_parameters
+                .iter()
+                .map(|(n, v)| (format!("{PLANT}.{n}"), *v)),
+        );
+        ps.extend(
+            setup
+                .plant
+                .iter()
+                .map(|(n, v)| (format!("{PLANT}.{n}"), *v)),
+        );
+        ps.extend(
+            opts.controller_parameters
+                .iter()
+                .map(|(n, v)| (format!("{CONTROLLER}.{n}"), *v)),
+        );
+        ps.extend(
+            setup
+                .controller
+                .iter()
+                .map(|(n, v)| (format!("{CONTROLLER}.{n}"), *v)),
+        );
+        let ps = dedup(ps);
+        let desc = format!(
+            "case ({}): {}; run with {}",
+            case.letter(),
+            case.label(),
+            ssd_for(setup.ideal_output)
+        );
+        files.push((
+            ssv_for(case),
+            ssv_text(&format!("case_{}", case.letter()), &desc, &ps)?.into_bytes(),
+            true,
+        ));
+    }
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    let tmp = out.with_extension("ssp.part");
+    let io = |e: &dyn std::fmt::Display| format!("writing {}: {e}", tmp.display());
+    {
+        let f = std::fs::File::create(&tmp).map_err(|e| io(&e))?;
+        let mut z = zip::ZipWriter::new(f);
+        for (name, bytes, deflate) in &files {
+            let method = if *deflate {
+                zip::CompressionMethod::Deflated
+            } else {
+                zip::CompressionMethod::Stored
+            };
+            let o = zip::write::SimpleFileOptions::default()
+                .compression_method(method)
+                .unix_permissions(0o644);
+            z.start_file(name.as_str(), o).map_err(|e| io(&e))?;
+            z.write_all(bytes).map_err(|e| io(&e))?;
+        }
+        z.finish().map_err(|e| io(&e))?;
+    }
+    std::fs::rename(&tmp, out)
+        .map_err(|e| format!("cannot move {} to {}: {e}", tmp.display(), out.display()))?;
+    Ok(Written {
+        stories,
+        v_max,
+        entries: files.into_iter().map(|f| f.0).collect(),
+    })
+}
