@@ -380,6 +380,69 @@ fn a_discarded_step_leaves_the_state_and_can_be_recovered_by_a_saved_state() {
     }
 }
 
+/// The export layer keeps the model's running state; a (well-formed) FMU state that claims step
+/// mode but holds no running model makes doStep discard, not crash.
+#[test]
+fn a_state_without_a_running_model_discards_the_step_and_a_bad_model_part_is_refused() {
+    let i = initialized("not-running");
+    let info = info();
+    let guid = content_guid(&info);
+    let serialized = |model: Vec<f64>| -> Vec<fmi2Byte> {
+        fmi2_export::state::Snapshot {
+            tag: fmi2_export::state::SNAPSHOT_TAG,
+            machine: 2, // step complete
+            outputs_stale: false,
+            time: 0.0,
+            values: info.table.start_values().into_vec(),
+            model,
+        }
+        .serialize(info.model_identifier, &guid)
+        .into_iter()
+        .map(|b| b as fmi2Byte)
+        .collect()
+    };
+    unsafe {
+        let mut s: fmi2FMUstate = null_mut();
+        // The model part is a flag (0 not initialized, 1 initialized) and the model's own state.
+        for bad in [
+            vec![],
+            vec![0.0, 1.0],
+            vec![2.0],
+            vec![1.0],
+            vec![1.0, 0.5, 0.5],
+        ] {
+            let bytes = serialized(bad.clone());
+            assert_refused(
+                &i,
+                fmi2DeSerializeFMUstate(i.c, bytes.as_ptr(), bytes.len(), &mut s),
+                "",
+            );
+            assert!(s.is_null(), "model part {bad:?} accepted");
+        }
+        let bytes = serialized(vec![0.0]);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(i.c, bytes.as_ptr(), bytes.len(), &mut s),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetFMUstate(i.c, s), fmi2OK);
+        assert_eq!(fmi2DoStep(i.c, 0.0, 0.1, 1), fmi2Discard);
+        assert!(messages("not-running")
+            .iter()
+            .any(|m| m.text.contains("GainIntegrator is not initialized")));
+        fmi2FreeFMUstate(i.c, &mut s);
+        // A state with a running model brings stepping back.
+        let bytes = serialized(vec![1.0, 0.5]);
+        assert_eq!(
+            fmi2DeSerializeFMUstate(i.c, bytes.as_ptr(), bytes.len(), &mut s),
+            fmi2OK
+        );
+        assert_eq!(fmi2SetFMUstate(i.c, s), fmi2OK);
+        assert_eq!(fmi2DoStep(i.c, 0.0, 0.1, 1), fmi2OK);
+        assert_eq!(get(&i, ACC), 0.5);
+        fmi2FreeFMUstate(i.c, &mut s);
+    }
+}
+
 #[test]
 fn fmu_state_round_trips_through_serialization_and_refuses_bad_bytes() {
     let i = initialized("serialize");
