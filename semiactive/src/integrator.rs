@@ -2,7 +2,8 @@
 //! step with its inputs held.
 //!
 //! Written here rather than taken from a crate: the ODE crates on crates.io allocate per call or
-//! per step (ours must not allocate inside doStep), and the method is 30 lines.
+//! per step (ours must not allocate inside doStep), and the method with its error control is
+//! about 150 lines.
 //!
 //! Error control: the embedded 4th-order solution estimates the local error e; a step is accepted
 //! when `sqrt(mean((e_i / (absTol_i + relTol max(|y_i|, |y_new_i|)))^2)) <= 1`, with

@@ -97,10 +97,6 @@ impl ShearBuilding {
         self.m.len()
     }
 
-    pub fn mass_matrix(&self) -> DMatrix<f64> {
-        DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(&self.m))
-    }
-
     fn tridiagonal(story: &[f64]) -> DMatrix<f64> {
         let n = story.len();
         DMatrix::from_fn(n, n, |i, j| {

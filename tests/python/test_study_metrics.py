@@ -205,7 +205,7 @@ def test_cases_are_what_they_claim(study):
     assert np.ptp(recs["d"]["ctrl.sigma0a_hat"]) > 0, "(d) adaptive inverse does not adapt"
     # (h) uses the same force law as (d) and eq. (31) with the initial estimates: its voltage
     # must differ from (d)'s. (Its sigma*_hat columns are those of the identifier, which runs in
-    # every voltage law, so they adapt in (h) too: semiactive/src/inverse.rs.)
+    # every voltage law, so they adapt in (h) too: semiactive/src/voltage.rs.)
     assert not np.array_equal(recs["h"]["ctrl.v"], recs["d"]["ctrl.v"]), "(h) v == (d) v"
 
 

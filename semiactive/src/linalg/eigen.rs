@@ -1,3 +1,9 @@
+//! Eigenvalues of a general real matrix, and the Hurwitz tests built on them.
+//!
+//! Why not nalgebra's `Schur` / `complex_eigenvalues`: they can hang on clustered eigenvalues
+//! (open reports dimforge/nalgebra#764 and #1528), the case the exceptional shifts below handle;
+//! the Hamiltonians of the H-infinity norm have exactly such pairs near the imaginary axis.
+
 use super::balance;
 use crate::design_model::DesignError;
 use nalgebra::linalg::Hessenberg;
