@@ -19,55 +19,113 @@ pub fn repo_root() -> PathBuf {
 pub struct FmuSpec {
     /// File name without `.fmu`, also the name of the committed modelDescription copy.
     pub file_stem: String,
+    /// The model's cargo package (its cdylib) and how it is described.
+    pub model: &'static FmuModel,
     pub info: ModelInfo,
     pub documentation: String,
-    /// Cargo library name of the cdylib (lib<name>.so).
-    pub lib_name: &'static str,
     /// (path inside resources/, content)
     pub resources: Vec<(String, String)>,
 }
 
-/// The plant FMU for a structure file.
-pub fn plant_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec, String> {
-    let structure = StructureFile::parse(structure_toml)?;
-    let (info, _) = fmu_models::plant::IsolatedStructureFmu::new(&structure);
-    Ok(FmuSpec {
-        file_stem: file_stem.to_string(),
-        documentation: fmu_models::plant::docs::index_html(&info),
-        info,
-        lib_name: "isolated_structure",
-        resources: vec![(
-            fmu_models::plant::STRUCTURE_RESOURCE.to_string(),
-            structure_toml.to_string(),
-        )],
-    })
+/// A model this project ships as FMUs: its cdylib package and how its description and
+/// documentation are built.
+pub struct FmuModel {
+    /// Cargo package of the cdylib; its folder in the workspace has the same name, and its
+    /// `[lib] name` there names the shared library.
+    pub package: &'static str,
+    pub kind: ModelKind,
+    documentation: fn(&ModelInfo) -> String,
 }
 
-/// The controller FMU for a structure file (its design model defaults).
-pub fn controller_spec(file_stem: &str, structure_toml: &str) -> Result<FmuSpec, String> {
-    let structure = StructureFile::parse(structure_toml)?;
-    let (info, _) = fmu_models::controller::MrDamperControllerFmu::new(&structure);
-    Ok(FmuSpec {
-        file_stem: file_stem.to_string(),
-        documentation: fmu_models::controller::docs::index_html(&info),
-        info,
-        lib_name: "mr_damper_controller",
-        resources: vec![(
-            fmu_models::controller::STRUCTURE_RESOURCE.to_string(),
-            structure_toml.to_string(),
-        )],
-    })
+/// Whether a model is built for a structure file or stands alone.
+pub enum ModelKind {
+    /// Described by a structure file, which the FMU carries in resources/ under `resource`.
+    ForStructure {
+        resource: &'static str,
+        describe: fn(&StructureFile) -> ModelInfo,
+    },
+    /// Needs no structure (nothing in resources/).
+    Alone { describe: fn() -> ModelInfo },
 }
 
-/// The damper-alone FMU (no structure: nothing in resources/).
-pub fn damper_spec(file_stem: &str) -> FmuSpec {
-    let (info, _) = fmu_models::damper::MrDamperFmu::new();
-    FmuSpec {
-        file_stem: file_stem.to_string(),
-        documentation: fmu_models::damper::docs::index_html(&info),
-        info,
-        lib_name: "mr_damper",
-        resources: vec![],
+pub static PLANT: FmuModel = FmuModel {
+    package: "plant-fmu",
+    kind: ModelKind::ForStructure {
+        resource: fmu_models::plant::STRUCTURE_RESOURCE,
+        describe: |s| fmu_models::plant::IsolatedStructureFmu::new(s).0,
+    },
+    documentation: fmu_models::plant::docs::index_html,
+};
+
+pub static CONTROLLER: FmuModel = FmuModel {
+    package: "controller-fmu",
+    kind: ModelKind::ForStructure {
+        resource: fmu_models::controller::STRUCTURE_RESOURCE,
+        describe: |s| fmu_models::controller::MrDamperControllerFmu::new(s).0,
+    },
+    documentation: fmu_models::controller::docs::index_html,
+};
+
+pub static DAMPER: FmuModel = FmuModel {
+    package: "damper-fmu",
+    kind: ModelKind::Alone {
+        describe: || fmu_models::damper::MrDamperFmu::new().0,
+    },
+    documentation: fmu_models::damper::docs::index_html,
+};
+
+impl FmuModel {
+    /// The FMU of this model named `<modelIdentifier><variant>.fmu` (e.g. `IsolatedStructure10`);
+    /// `structure_toml` is required for a model built for a structure and ignored otherwise.
+    pub fn spec(
+        &'static self,
+        variant: &str,
+        structure_toml: Option<&str>,
+    ) -> Result<FmuSpec, String> {
+        let (info, resources) = match &self.kind {
+            ModelKind::ForStructure { resource, describe } => {
+                let text = structure_toml
+                    .ok_or_else(|| format!("{} needs a structure file", self.package))?;
+                let structure = StructureFile::parse(text)?;
+                (
+                    describe(&structure),
+                    vec![(resource.to_string(), text.to_string())],
+                )
+            }
+            ModelKind::Alone { describe } => (describe(), vec![]),
+        };
+        Ok(FmuSpec {
+            file_stem: format!("{}{variant}", info.model_identifier),
+            model: self,
+            documentation: (self.documentation)(&info),
+            info,
+            resources,
+        })
+    }
+
+    /// The cdylib's cargo library name (`lib<name>.so`), read from the `[lib] name` of the
+    /// package's Cargo.toml so that it is written in one place.
+    pub fn lib_name(&self) -> Result<String, String> {
+        let path = repo_root().join(self.package).join("Cargo.toml");
+        let text = std::fs::read_to_string(&path)
+            .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+        let manifest: toml::Table =
+            toml::from_str(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+        let field = |section: &str, key: &str| {
+            manifest
+                .get(section)
+                .and_then(|s| s.get(key))
+                .and_then(|v| v.as_str())
+                .map(str::to_string)
+        };
+        if field("package", "name").as_deref() != Some(self.package) {
+            return Err(format!(
+                "{} does not define package {}",
+                path.display(),
+                self.package
+            ));
+        }
+        field("lib", "name").ok_or_else(|| format!("{} has no [lib] name", path.display()))
     }
 }
 
@@ -81,13 +139,20 @@ pub fn shipped_fmus() -> Vec<FmuSpec> {
         read("structures/four_story_lab.toml"),
         read("structures/ten_story_lab.toml"),
     );
-    vec![
-        plant_spec("IsolatedStructure", &four).expect("valid structure"),
-        plant_spec("IsolatedStructure10", &ten).expect("valid structure"),
-        controller_spec("MRDamperController", &four).expect("valid structure"),
-        controller_spec("MRDamperController10", &ten).expect("valid structure"),
-        damper_spec("MRDamper"),
+    [
+        (&PLANT, "", Some(&four)),
+        (&PLANT, "10", Some(&ten)),
+        (&CONTROLLER, "", Some(&four)),
+        (&CONTROLLER, "10", Some(&ten)),
+        (&DAMPER, "", None),
     ]
+    .into_iter()
+    .map(|(model, variant, structure)| {
+        model
+            .spec(variant, structure.map(String::as_str))
+            .expect("valid structure")
+    })
+    .collect()
 }
 
 impl FmuSpec {
@@ -155,26 +220,27 @@ impl FmuSpec {
     }
 }
 
-/// Build the FMU cdylibs with cargo in `profile` and return the directory holding them.
-pub fn build_libraries(profile: &str) -> Result<PathBuf, String> {
+/// Build the cdylibs of `specs` with cargo in `profile` and return the directory holding them.
+pub fn build_libraries(profile: &str, specs: &[FmuSpec]) -> Result<PathBuf, String> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let root = repo_root();
+    let mut args = vec![
+        "build",
+        // errors and warnings still show; the "Compiling"/"Finished" lines do not
+        "--quiet",
+        "--profile",
+        profile,
+        "--lib",
+    ];
+    let mut packages: Vec<&str> = specs.iter().map(|s| s.model.package).collect();
+    packages.sort_unstable();
+    packages.dedup();
+    for package in packages {
+        args.extend(["-p", package]);
+    }
     let status = std::process::Command::new(cargo)
         .current_dir(&root)
-        .args([
-            "build",
-            // errors and warnings still show; the "Compiling"/"Finished" lines do not
-            "--quiet",
-            "--profile",
-            profile,
-            "--lib",
-            "-p",
-            "plant-fmu",
-            "-p",
-            "controller-fmu",
-            "-p",
-            "damper-fmu",
-        ])
+        .args(args)
         .status()
         .map_err(|e| format!("cannot run cargo: {e}"))?;
     if !status.success() {

@@ -1,7 +1,7 @@
 //! `pack`: build the FMU libraries and write the .fmu archives (default: target/fmu/).
 
 use clap::Parser;
-use packer::{build_libraries, controller_spec, plant_spec, repo_root, shipped_fmus};
+use packer::{build_libraries, repo_root, shipped_fmus, CONTROLLER, PLANT};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -46,8 +46,9 @@ fn run(args: Args) -> Result<(), String> {
             .and_then(|s| s.to_str())
             .unwrap_or("structure");
         let err = |e: String| format!("{}: {e}", file.display());
-        specs.push(plant_spec(&format!("IsolatedStructure_{stem}"), &text).map_err(err)?);
-        specs.push(controller_spec(&format!("MRDamperController_{stem}"), &text).map_err(err)?);
+        for model in [&PLANT, &CONTROLLER] {
+            specs.push(model.spec(&format!("_{stem}"), Some(&text)).map_err(err)?);
+        }
     }
     for spec in specs.iter().take(shipped_fmus().len()) {
         let path = spec.committed_description_path();
@@ -59,9 +60,9 @@ fn run(args: Args) -> Result<(), String> {
             eprintln!("pack: warning: {} is stale; run `cargo run -p packer -- --update-descriptions` and commit it", path.display());
         }
     }
-    let lib_dir = build_libraries(&args.profile)?;
+    let lib_dir = build_libraries(&args.profile, &specs)?;
     for spec in &specs {
-        let so = lib_dir.join(format!("lib{}.so", spec.lib_name));
+        let so = lib_dir.join(format!("lib{}.so", spec.model.lib_name()?));
         let path = spec.pack(&so, &out)?;
         println!("packed {}", path.display());
     }

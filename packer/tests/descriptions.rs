@@ -77,3 +77,16 @@ fn a_packed_archive_has_the_fmi_layout() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn every_shipped_fmu_names_its_cdylib_from_the_package_manifest() {
+    for spec in shipped_fmus() {
+        let lib = spec.model.lib_name().unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            !lib.is_empty() && !lib.contains('-'),
+            "{}: [lib] name {lib:?} of {}",
+            spec.file_stem,
+            spec.model.package
+        );
+    }
+}
