@@ -1,103 +1,42 @@
 //! MRDamperController through its C entry points: signatures, parameter errors, the design at
 //! fmi2ExitInitializationMode, feedthrough, FMU state, allocation-free steps.
 
-use fmi2_export::testing::{callbacks, last_error};
+use fmi2_export::testing::TestInstance;
 use fmi2_export::types::*;
 use mr_damper_controller::*;
-use semiactive::structure::StructureFile;
-use std::ffi::CString;
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
 
 #[global_allocator]
 static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
 
-struct Ctrl {
-    c: fmi2Component,
-    name: String,
-    info: fmi2_export::ModelInfo,
+/// The controller driven in process, as an importer would.
+type Ctrl = TestInstance<MrDamperControllerFmu>;
+
+/// Value references of x[1..4], xd[1..4], f_meas, in that order.
+fn input_vrs(c: &Ctrl) -> [u32; 9] {
+    let mut v = [0; 9];
+    for i in 0..4 {
+        v[i] = c.vr(&format!("x[{}]", i + 1));
+        v[4 + i] = c.vr(&format!("xd[{}]", i + 1));
+    }
+    v[8] = c.vr("f_meas");
+    v
 }
 
-impl Drop for Ctrl {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
+/// Set a smooth, made-up measurement for sample k (no allocation).
+fn set_state(c: &Ctrl, vrs: &[u32; 9], k: usize) {
+    let t = k as f64 * 1e-3;
+    let mut vals = [0.0; 9];
+    for i in 0..4 {
+        let ph = 2.0 * std::f64::consts::PI * 1.6 * t + i as f64;
+        vals[i] = 1e-3 * (i + 1) as f64 * ph.sin();
+        vals[4 + i] = 1e-2 * (i + 1) as f64 * ph.cos();
     }
-}
-
-fn instantiate(name: &str) -> Ctrl {
-    let (info, _) = MrDamperControllerFmu::for_structure(&StructureFile::four_story_lab());
-    let cb = callbacks();
-    let n = CString::new(name).unwrap();
-    let g = CString::new(fmi2_export::content_guid(&info)).unwrap();
-    let c = unsafe { fmi2Instantiate(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0) };
-    assert!(!c.is_null());
-    Ctrl {
-        c,
-        name: name.into(),
-        info,
-    }
-}
-
-impl Ctrl {
-    fn vr(&self, name: &str) -> u32 {
-        self.info
-            .table
-            .find(name)
-            .unwrap_or_else(|| panic!("no {name}"))
-    }
-    fn set(&self, name: &str, v: f64) -> fmi2Status {
-        let vr = self.vr(name);
-        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
-    }
-    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
-        let vr = self.vr(name);
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
-    }
-    fn get(&self, name: &str) -> f64 {
-        let vr = self.vr(name);
-        let mut v = f64::NAN;
-        assert_eq!(
-            unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
-            fmi2OK,
-            "{:?}",
-            last_error(&self.name)
-        );
-        v
-    }
-    fn init(&self) -> fmi2Status {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            assert_eq!(fmi2EnterInitializationMode(self.c), fmi2OK);
-            fmi2ExitInitializationMode(self.c)
-        }
-    }
-    fn err(&self) -> String {
-        last_error(&self.name).unwrap_or_default()
-    }
-    /// Value references of x[1..4], xd[1..4], f_meas, in that order.
-    fn input_vrs(&self) -> [u32; 9] {
-        let mut v = [0; 9];
-        for i in 0..4 {
-            v[i] = self.vr(&format!("x[{}]", i + 1));
-            v[4 + i] = self.vr(&format!("xd[{}]", i + 1));
-        }
-        v[8] = self.vr("f_meas");
-        v
-    }
-    /// Set a smooth, made-up measurement for sample k (no allocation).
-    fn set_state(&self, vrs: &[u32; 9], k: usize) {
-        let t = k as f64 * 1e-3;
-        let mut vals = [0.0; 9];
-        for i in 0..4 {
-            let ph = 2.0 * std::f64::consts::PI * 1.6 * t + i as f64;
-            vals[i] = 1e-3 * (i + 1) as f64 * ph.sin();
-            vals[4 + i] = 1e-2 * (i + 1) as f64 * ph.cos();
-        }
-        vals[8] = 5.0 * (2.0 * std::f64::consts::PI * 1.6 * t).cos();
-        assert_eq!(
-            unsafe { fmi2SetReal(self.c, vrs.as_ptr(), 9, vals.as_ptr()) },
-            fmi2OK
-        );
-    }
+    vals[8] = 5.0 * (2.0 * std::f64::consts::PI * 1.6 * t).cos();
+    assert_eq!(
+        unsafe { fmi2SetReal(c.c, vrs.as_ptr(), 9, vals.as_ptr()) },
+        fmi2OK
+    );
 }
 
 #[test]
@@ -133,10 +72,14 @@ fn bad_parameters_give_a_clear_error_at_initialization() {
         ),
         ("gamma", 1.0, "gamma_min"),
     ] {
-        let c = instantiate(&format!("bad-{name}"));
+        let c = Ctrl::instantiate(&format!("bad-{name}"));
         assert_eq!(c.set(name, value), fmi2OK, "{name}");
-        assert_eq!(c.init(), fmi2Error, "{name} = {value} accepted");
-        assert!(c.err().contains(needle), "{name}: {}", c.err());
+        assert_eq!(c.try_init(), fmi2Error, "{name} = {value} accepted");
+        assert!(
+            c.last_error().contains(needle),
+            "{name}: {}",
+            c.last_error()
+        );
     }
     // Refused when set: negative gains, L < 0, negative weights (declared min 0).
     for (name, value) in [
@@ -147,48 +90,48 @@ fn bad_parameters_give_a_clear_error_at_initialization() {
         ("rho", -1.0),
         ("delta", -1.0),
     ] {
-        let c = instantiate(&format!("bad-set-{name}"));
+        let c = Ctrl::instantiate(&format!("bad-set-{name}"));
         assert_eq!(c.set(name, value), fmi2Error, "{name} = {value} accepted");
         assert!(
-            c.err().contains(&format!("\"{name}\" = {value}")),
+            c.last_error().contains(&format!("\"{name}\" = {value}")),
             "{}",
-            c.err()
+            c.last_error()
         );
     }
-    let c = instantiate("bad-law");
+    let c = Ctrl::instantiate("bad-law");
     assert_eq!(c.set_int("forceLaw", 3), fmi2Error);
     assert_eq!(c.set_int("voltageLaw", 4), fmi2Error);
 }
 
 #[test]
 fn the_design_follows_the_parameters_set_before_initialization() {
-    let a = instantiate("design-default");
-    assert_eq!(a.init(), fmi2OK, "{}", a.err());
+    let a = Ctrl::instantiate("design-default");
+    assert_eq!(a.try_init(), fmi2OK, "{}", a.last_error());
     let g_default = a.get("gamma_min");
     assert!(g_default > 1.0 && (a.get("gamma_used") / g_default - 1.2).abs() < 1e-12);
     let res = a.get("riccati_residual");
     assert!(res.is_finite() && res < 1e-12, "Riccati residual {res:e}");
-    let b = instantiate("design-stiffer");
+    let b = Ctrl::instantiate("design-stiffer");
     assert_eq!(b.set("k[1]", 2.0 * 0.89e3), fmi2OK);
-    assert_eq!(b.init(), fmi2OK);
+    assert_eq!(b.try_init(), fmi2OK);
     assert!(
         (b.get("gamma_min") - g_default).abs() > 1e-3 * g_default,
         "a changed design model must change gamma_min"
     );
-    let l = instantiate("design-lqr");
+    let l = Ctrl::instantiate("design-lqr");
     assert_eq!(l.set_int("forceLaw", 2), fmi2OK);
-    assert_eq!(l.init(), fmi2OK);
+    assert_eq!(l.try_init(), fmi2OK);
     assert_eq!(l.get("gamma_min"), 0.0, "no H-infinity design for LQR");
     assert!(l.get("riccati_residual") < 1e-12);
 }
 
 #[test]
 fn outputs_feed_through_from_the_inputs_set_at_the_same_point() {
-    let c = instantiate("feedthrough");
+    let c = Ctrl::instantiate("feedthrough");
     assert_eq!(c.set("rho", 0.1), fmi2OK);
-    assert_eq!(c.init(), fmi2OK);
+    assert_eq!(c.try_init(), fmi2OK);
     assert_eq!(c.get("f_d"), 0.0);
-    c.set_state(&c.input_vrs(), 100);
+    set_state(&c, &input_vrs(&c), 100);
     let f_d = c.get("f_d");
     assert!(f_d != 0.0, "f_d must follow x, xd at once");
     assert_eq!(c.set("xd[1]", 0.0), fmi2OK);
@@ -198,19 +141,19 @@ fn outputs_feed_through_from_the_inputs_set_at_the_same_point() {
 
 #[test]
 fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
-    let c = instantiate("restore");
+    let c = Ctrl::instantiate("restore");
     assert_eq!(c.set("rho", 0.1), fmi2OK);
-    assert_eq!(c.init(), fmi2OK);
+    assert_eq!(c.try_init(), fmi2OK);
     let names = [
         "v", "f_d", "c_d", "f_hat", "z_hat", "eps", "theta[1]", "theta[3]", "Fc_hat",
     ];
     let vrs: Vec<u32> = names.iter().map(|n| c.vr(n)).collect();
-    let inputs = c.input_vrs();
+    let inputs = input_vrs(&c);
     let run = |from: usize, to: usize| -> Vec<f64> {
         let mut all = Vec::with_capacity((to - from) * vrs.len());
         let mut out = vec![0.0; vrs.len()];
         for k in from..to {
-            c.set_state(&inputs, k);
+            set_state(&c, &inputs, k);
             unsafe {
                 assert_eq!(
                     fmi2GetReal(c.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()),
@@ -244,8 +187,8 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
 
 #[test]
 fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
-    let c = instantiate("serial");
-    assert_eq!(c.init(), fmi2OK);
+    let c = Ctrl::instantiate("serial");
+    assert_eq!(c.try_init(), fmi2OK);
     let mut s: fmi2FMUstate = null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(c.c, &mut s) }, fmi2OK);
     let mut size = 0;
@@ -273,7 +216,7 @@ fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
     let mut bad = bytes.clone();
     bad[size - 20] ^= 0x10;
     assert_eq!(deser(&bad), fmi2Error);
-    assert!(c.err().contains("checksum"), "{}", c.err());
+    assert!(c.last_error().contains("checksum"), "{}", c.last_error());
     // Another FMU's state (the plant's identifier) is refused by name.
     let foreign = fmi2_export::state::Snapshot {
         tag: fmi2_export::state::SNAPSHOT_TAG,
@@ -290,9 +233,10 @@ fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
     let foreign: Vec<fmi2Byte> = foreign.into_iter().map(|b| b as fmi2Byte).collect();
     assert_eq!(deser(&foreign), fmi2Error);
     assert!(
-        c.err().contains("belongs to FMU \"IsolatedStructure\""),
+        c.last_error()
+            .contains("belongs to FMU \"IsolatedStructure\""),
         "{}",
-        c.err()
+        c.last_error()
     );
     unsafe { fmi2FreeFMUstate(c.c, &mut s) };
 }

@@ -1,46 +1,22 @@
 //! MRDamper through its C entry points, as an importer would drive it: signatures, parameter
 //! checks, the feedthrough of the force, agreement with `semiactive`, FMU state, allocations.
 
-use fmi2_export::testing::{callbacks, last_error};
+use fmi2_export::testing::TestInstance;
 use fmi2_export::types::*;
 use mr_damper::*;
 use semiactive::damper::fit::{simulate, DamperRecord};
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
-use std::ffi::CString;
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
 
 #[global_allocator]
 static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
 
-struct Fmu {
-    c: fmi2Component,
-    name: String,
-    info: fmi2_export::ModelInfo,
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.c) }
-    }
-}
-
-fn instantiate(name: &str) -> Fmu {
-    let info = MrDamperFmu::new().0;
-    let cb = callbacks();
-    let n = CString::new(name).unwrap();
-    let g = CString::new(fmi2_export::content_guid(&info)).unwrap();
-    let c = unsafe { fmi2Instantiate(n.as_ptr(), fmi2CoSimulation, g.as_ptr(), null(), &cb, 0, 0) };
-    assert!(!c.is_null(), "{:?}", last_error(name));
-    Fmu {
-        c,
-        name: name.into(),
-        info,
-    }
-}
+/// The damper driven in process, as an importer would.
+type Fmu = TestInstance<MrDamperFmu>;
 
 /// An instance with `damperModel` = `model` (2: Bouc-Wen with vMax = 2.25 V), initialized.
 fn ready(name: &str, model: i32) -> Fmu {
-    let p = instantiate(name);
+    let p = Fmu::instantiate(name);
     assert_eq!(p.set_int("damperModel", model), fmi2OK);
     if model == 2 {
         assert_eq!(p.set("vMax", BoucWenParams::V_MAX), fmi2OK);
@@ -49,54 +25,9 @@ fn ready(name: &str, model: i32) -> Fmu {
     p
 }
 
-impl Fmu {
-    fn vr(&self, name: &str) -> u32 {
-        self.info
-            .table
-            .find(name)
-            .unwrap_or_else(|| panic!("no variable {name}"))
-    }
-    fn set(&self, name: &str, v: f64) -> fmi2Status {
-        let vr = self.vr(name);
-        unsafe { fmi2SetReal(self.c, &vr, 1, &v) }
-    }
-    fn set_int(&self, name: &str, v: i32) -> fmi2Status {
-        let vr = self.vr(name);
-        unsafe { fmi2SetInteger(self.c, &vr, 1, &v) }
-    }
-    fn get(&self, name: &str) -> f64 {
-        let vr = self.vr(name);
-        let mut v = f64::NAN;
-        assert_eq!(
-            unsafe { fmi2GetReal(self.c, &vr, 1, &mut v) },
-            fmi2OK,
-            "{:?}",
-            self.last_error()
-        );
-        v
-    }
-    fn outputs(&self) -> [f64; 4] {
-        ["f", "z", "y", "u"].map(|n| self.get(n))
-    }
-    fn enter_init(&self) -> fmi2Status {
-        unsafe {
-            assert_eq!(fmi2SetupExperiment(self.c, 0, 0.0, 0.0, 0, 0.0), fmi2OK);
-            fmi2EnterInitializationMode(self.c)
-        }
-    }
-    fn exit_init(&self) -> fmi2Status {
-        unsafe { fmi2ExitInitializationMode(self.c) }
-    }
-    fn init(&self) {
-        assert_eq!(self.enter_init(), fmi2OK);
-        assert_eq!(self.exit_init(), fmi2OK, "{}", self.last_error());
-    }
-    fn step(&self, t: f64, h: f64) -> fmi2Status {
-        unsafe { fmi2DoStep(self.c, t, h, 1) }
-    }
-    fn last_error(&self) -> String {
-        last_error(&self.name).unwrap_or_default()
-    }
+/// The outputs f, z, y, u.
+fn outputs(p: &Fmu) -> [f64; 4] {
+    ["f", "z", "y", "u"].map(|n| p.get(n))
 }
 
 const H: f64 = 1e-3;
@@ -120,7 +51,7 @@ fn run(p: &Fmu, k0: usize, steps: usize) -> Vec<[f64; 4]> {
             assert_eq!(p.set("x", x), fmi2OK);
             assert_eq!(p.set("xd", xd), fmi2OK);
             assert_eq!(p.set("v", v), fmi2OK);
-            let o = p.outputs();
+            let o = outputs(p);
             assert_eq!(p.step(k as f64 * H, H), fmi2OK, "{}", p.last_error());
             o
         })
@@ -134,7 +65,7 @@ fn entry_points_have_the_official_signatures() {
 
 #[test]
 fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
-    let p = instantiate("bad-params-set");
+    let p = Fmu::instantiate("bad-params-set");
     assert_eq!(p.set_int("damperModel", 0), fmi2Error);
     assert!(
         p.last_error()
@@ -179,7 +110,7 @@ fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
             "parameter \"bw_eta\" = 0 is outside its allowed range (0, inf)",
         ),
     ] {
-        let p = instantiate(&format!("bad-init-{name}"));
+        let p = Fmu::instantiate(&format!("bad-init-{name}"));
         assert_eq!(p.set_int("damperModel", model), fmi2OK);
         assert_eq!(p.set(name, 0.0), fmi2OK);
         assert_eq!(p.enter_init(), fmi2OK);
@@ -298,7 +229,7 @@ fn the_fmu_matches_semiactive_driven_the_same_way() {
                 .all(|o| o[1].abs() <= g.fc / g.sigma0a * (1.0 + 1e-9)));
         } else {
             // u follows v through the lag; y and z are the Bouc-Wen states.
-            let o = p.outputs();
+            let o = outputs(&p);
             assert!(o[2].is_finite() && o[2] != 0.0 && (0.0..=2.25).contains(&o[3]));
         }
     }
@@ -333,7 +264,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
             unsafe { fmi2SerializeFMUstate(p.c, s, bytes.as_mut_ptr(), size) },
             fmi2OK
         );
-        let q = instantiate(&format!("restore-fresh-{model}"));
+        let q = Fmu::instantiate(&format!("restore-fresh-{model}"));
         let mut s2: fmi2FMUstate = null_mut();
         assert_eq!(
             unsafe { fmi2DeSerializeFMUstate(q.c, bytes.as_ptr(), size, &mut s2) },

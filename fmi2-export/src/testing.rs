@@ -1,10 +1,15 @@
-//! Importer-side helpers for in-process tests of an FMU's C entry points (feature `testing`).
+//! Importer-side helpers for in-process tests of an FMU's C entry points (feature `testing`):
+//! [`TestInstance`], the harness every FMU crate's tests drive their model with.
 //!
 //! The logger is fmi-sys's C `callback_logger_handler` (a real variadic C function, which stable
 //! Rust cannot define), which formats the message and hands it to the `log` crate; [`Collector`]
 //! records every message by instance name so a test can assert what the FMU said.
 
 use crate::types::*;
+use crate::{content_guid, ffi, Causality, Model, ModelInfo};
+use std::ffi::CString;
+use std::marker::PhantomData;
+use std::path::Path;
 use std::sync::{Mutex, Once};
 
 /// The official FMI 2.0 types (bindgen output of the standard's headers).
@@ -86,6 +91,160 @@ pub fn last_error(instance: &str) -> Option<String> {
         .rev()
         .find(|m| m.level == log::Level::Error)
         .map(|m| m.text)
+}
+
+/// An instance of model `M` driven in process through the generic FMI functions of
+/// [`crate::ffi`], which the entry points of `export_fmi2_cs!(M)` are one-line calls to, as an
+/// importer would drive it: the one test harness of every FMU crate. Freed when dropped.
+pub struct TestInstance<M: Model> {
+    /// The component, for calling the crate's exported `fmi2*` functions directly.
+    pub c: fmi2Component,
+    pub name: String,
+    /// The description of this instance (the one for its resources).
+    pub info: ModelInfo,
+    model: PhantomData<M>,
+}
+
+impl<M: Model> Drop for TestInstance<M> {
+    fn drop(&mut self) {
+        unsafe { ffi::free_instance::<M>(self.c) }
+    }
+}
+
+impl<M: Model> TestInstance<M> {
+    /// The GUID of the FMU for `resources` (`None`: the built-in default configuration).
+    pub fn guid(resources: Option<&Path>) -> String {
+        content_guid(&M::describe(resources).expect("model description").0)
+    }
+
+    /// Instantiate the built-in default configuration with its GUID; panics if refused.
+    pub fn instantiate(name: &str) -> Self {
+        Self::try_instantiate(name, None, &Self::guid(None))
+            .unwrap_or_else(|| panic!("fmi2Instantiate refused: {:?}", last_error(name)))
+    }
+
+    /// Instantiate with `resources` (a resources folder) or the built-in default; `None` if
+    /// fmi2Instantiate returns null (its reason is in [`last_error`]).
+    pub fn try_instantiate(name: &str, resources: Option<&Path>, guid: &str) -> Option<Self> {
+        let cb = callbacks();
+        let n = CString::new(name).unwrap();
+        let g = CString::new(guid).unwrap();
+        let uri = resources.map(|p| CString::new(format!("file://{}", p.display())).unwrap());
+        let c = unsafe {
+            ffi::instantiate::<M>(
+                n.as_ptr(),
+                fmi2CoSimulation,
+                g.as_ptr(),
+                uri.as_ref().map_or(std::ptr::null(), |u| u.as_ptr()),
+                &cb,
+                0,
+                0,
+            )
+        };
+        if c.is_null() {
+            return None;
+        }
+        let info = M::describe(resources).ok()?.0;
+        Some(Self {
+            c,
+            name: name.into(),
+            info,
+            model: PhantomData,
+        })
+    }
+
+    /// The value reference of variable `name`; panics if there is none.
+    pub fn vr(&self, name: &str) -> fmi2ValueReference {
+        self.info
+            .table
+            .find(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .0
+    }
+
+    pub fn set(&self, name: &str, v: f64) -> fmi2Status {
+        let vr = self.vr(name);
+        unsafe { ffi::set_real::<M>(self.c, &vr, 1, &v) }
+    }
+
+    pub fn set_int(&self, name: &str, v: i32) -> fmi2Status {
+        let vr = self.vr(name);
+        unsafe { ffi::set_integer::<M>(self.c, &vr, 1, &v) }
+    }
+
+    pub fn set_bool(&self, name: &str, v: bool) -> fmi2Status {
+        let vr = self.vr(name);
+        let b = v as fmi2Boolean;
+        unsafe { ffi::set_boolean::<M>(self.c, &vr, 1, &b) }
+    }
+
+    /// The Real variable `name`; panics (with the FMU's error) unless fmi2GetReal returns OK.
+    pub fn get(&self, name: &str) -> f64 {
+        let vr = self.vr(name);
+        let mut v = f64::NAN;
+        assert_eq!(
+            unsafe { ffi::get_real::<M>(self.c, &vr, 1, &mut v) },
+            fmi2OK,
+            "{:?}",
+            last_error(&self.name)
+        );
+        v
+    }
+
+    /// Every Real output, in value-reference order.
+    pub fn outputs(&self) -> Vec<f64> {
+        let vrs: Vec<fmi2ValueReference> = self
+            .info
+            .table
+            .vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| v.causality == Causality::Output)
+            .map(|(i, _)| i as fmi2ValueReference)
+            .collect();
+        let mut out = vec![f64::NAN; vrs.len()];
+        assert_eq!(
+            unsafe { ffi::get_real::<M>(self.c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) },
+            fmi2OK
+        );
+        out
+    }
+
+    /// fmi2SetupExperiment (start 0, no tolerance or stop time), then
+    /// fmi2EnterInitializationMode.
+    pub fn enter_init(&self) -> fmi2Status {
+        unsafe {
+            assert_eq!(
+                ffi::setup_experiment::<M>(self.c, 0, 0.0, 0.0, 0, 0.0),
+                fmi2OK
+            );
+            ffi::enter_initialization_mode::<M>(self.c)
+        }
+    }
+
+    pub fn exit_init(&self) -> fmi2Status {
+        unsafe { ffi::exit_initialization_mode::<M>(self.c) }
+    }
+
+    /// Enter initialization mode (asserted) and return what fmi2ExitInitializationMode says.
+    pub fn try_init(&self) -> fmi2Status {
+        assert_eq!(self.enter_init(), fmi2OK);
+        self.exit_init()
+    }
+
+    /// Initialize; panics (with the FMU's error) unless both calls return OK.
+    pub fn init(&self) {
+        assert_eq!(self.try_init(), fmi2OK, "{:?}", last_error(&self.name));
+    }
+
+    pub fn step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { ffi::do_step::<M>(self.c, t, h, 1) }
+    }
+
+    /// The instance's last error message ("" if none).
+    pub fn last_error(&self) -> String {
+        last_error(&self.name).unwrap_or_default()
+    }
 }
 
 /// Compile-time check that the `fmi2*` entry points in scope have exactly the types of the

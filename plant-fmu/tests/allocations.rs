@@ -10,7 +10,7 @@ static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::C
 #[test]
 fn do_step_does_not_allocate() {
     for damper in [0, 1, 2] {
-        let p = instantiate(&format!("alloc-{damper}"));
+        let p = Plant::instantiate(&format!("alloc-{damper}"));
         assert_eq!(p.set_int("damperModel", damper), 0);
         if damper == 2 {
             assert_eq!(p.set("vMax", 2.25), 0);

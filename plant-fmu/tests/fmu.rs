@@ -16,7 +16,7 @@ fn entry_points_have_the_official_signatures() {
 #[test]
 fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
     // Refused when set: outside the declared min/max.
-    let p = instantiate("bad-params-set");
+    let p = Plant::instantiate("bad-params-set");
     assert_eq!(p.set("c[1]", -0.1), fmi2Error);
     assert!(
         p.last_error()
@@ -57,7 +57,7 @@ fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
             "parameter \"Fc\" = 0 is outside its allowed range (0, inf)",
         ),
     ] {
-        let p = instantiate(&format!("bad-init-{name}"));
+        let p = Plant::instantiate(&format!("bad-init-{name}"));
         assert_eq!(p.set(name, value), fmi2OK);
         assert_eq!(p.enter_init(), fmi2OK);
         assert_eq!(p.exit_init(), fmi2Error);
@@ -80,7 +80,7 @@ fn structures_with_n_out_of_range_are_refused_at_instantiation() {
         )
         .unwrap();
         let name = format!("bad-n-{n}");
-        assert!(try_instantiate(&name, Some(&dir), "{x}").is_none());
+        assert!(Plant::try_instantiate(&name, Some(&dir), "{x}").is_none());
         let e = fmi2_export::testing::last_error(&name).unwrap();
         assert!(e.contains(needle), "{e}");
     }
@@ -89,7 +89,7 @@ fn structures_with_n_out_of_range_are_refused_at_instantiation() {
 
 #[test]
 fn nan_and_infinite_inputs_are_refused_and_outputs_stay_finite() {
-    let p = instantiate("nan-input");
+    let p = Plant::instantiate("nan-input");
     p.init();
     run(&p, 0, 100);
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
@@ -108,7 +108,7 @@ fn nan_and_infinite_inputs_are_refused_and_outputs_stay_finite() {
 
 #[test]
 fn a_restored_state_repeats_the_run_bit_for_bit() {
-    let p = instantiate("restore");
+    let p = Plant::instantiate("restore");
     p.init();
     run(&p, 0, 500);
     let mut s: fmi2FMUstate = null_mut();
@@ -133,7 +133,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
         unsafe { fmi2SerializeFMUstate(p.c, s, bytes.as_mut_ptr(), size) },
         fmi2OK
     );
-    let q = instantiate("restore-fresh");
+    let q = Plant::instantiate("restore-fresh");
     let mut s2: fmi2FMUstate = null_mut();
     assert_eq!(
         unsafe { fmi2DeSerializeFMUstate(q.c, bytes.as_ptr(), size, &mut s2) },
@@ -174,8 +174,8 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
         .unwrap(),
     )
     .unwrap();
-    let t =
-        try_instantiate("restore-ten", Some(&dir), &guid_for(&ten)).expect("ten-story instance");
+    let t = Plant::try_instantiate("restore-ten", Some(&dir), &guid_for(&ten))
+        .expect("ten-story instance");
     let mut s3: fmi2FMUstate = null_mut();
     assert_eq!(
         unsafe { fmi2DeSerializeFMUstate(t.c, bytes.as_ptr(), size, &mut s3) },
@@ -200,9 +200,9 @@ fn the_ten_story_structure_builds_a_ten_story_plant() {
     let dir = std::env::temp_dir().join(format!("plant-ten-story-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join(STRUCTURE_RESOURCE), &text).unwrap();
-    let p = try_instantiate("ten-story", Some(&dir), &guid_for(&ten)).expect("instantiate");
+    let p = Plant::try_instantiate("ten-story", Some(&dir), &guid_for(&ten)).expect("instantiate");
     // The default structure's GUID does not fit these resources.
-    assert!(try_instantiate(
+    assert!(Plant::try_instantiate(
         "ten-story-wrong-guid",
         Some(&dir),
         &guid_for(&StructureFile::four_story_lab())
@@ -218,13 +218,13 @@ fn the_ten_story_structure_builds_a_ten_story_plant() {
 
 #[test]
 fn locked_isolation_and_no_damper_through_the_interface() {
-    let p = instantiate("locked");
+    let p = Plant::instantiate("locked");
     assert_eq!(p.set_bool("isolationLocked", true), fmi2OK);
     p.init();
     run(&p, 0, 1000);
     assert_eq!(p.get("x[1]"), 0.0);
     assert!(p.get("x[4]").abs() > 0.0);
-    let q = instantiate("none");
+    let q = Plant::instantiate("none");
     assert_eq!(q.set_int("damperModel", 0), fmi2OK);
     q.init();
     for o in run(&q, 0, 1000) {
@@ -236,7 +236,7 @@ fn locked_isolation_and_no_damper_through_the_interface() {
 #[test]
 fn eight_instances_in_eight_threads_match_sequential_runs() {
     let go = |name: String, damper: i32| {
-        let p = instantiate(&name);
+        let p = Plant::instantiate(&name);
         assert_eq!(p.set_int("damperModel", damper), fmi2OK);
         p.init();
         run(&p, 0, 1000)
