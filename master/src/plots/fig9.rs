@@ -1,0 +1,52 @@
+use super::style::*;
+use super::*;
+
+/// Fig. 9: desired force f_d and applied force against time, one panel per case.
+pub(super) fn fig9(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
+    let root = Canvas::new(path, SIZE).into_drawing_area();
+    let t0 = cases[0].col("time")?;
+    let (i0, i1) = strongest_window(&t0, &cases[0].col("ag")?, WINDOW);
+    let title = format!(
+        "Fig. 9  Tracking of the desired force f_d, t = {:.1}-{:.1} s",
+        t0[i0],
+        t0[i1 - 1]
+    );
+    let body = frame(&root, &title, motion_name)?;
+    let fc = RGBColor(25, 75, 200).to_rgba();
+    let dc = RGBColor(215, 35, 35).to_rgba();
+    let body = with_legend(
+        &body,
+        &[
+            (
+                "applied force f = plant.f + plant.f_act (damper + ideal actuator)".into(),
+                Key::Line(fc, 3),
+            ),
+            ("desired force f_d (controller)".into(), Key::Line(dc, 3)),
+        ],
+    )?;
+    let panels = body.split_evenly((cases.len(), 1));
+    for (panel, cr) in panels.iter().zip(cases) {
+        let t = cr.col("time")?;
+        let (i0, i1) = (i0.min(t.len()), i1.min(t.len()));
+        let fd = &cr.col("ctrl.f_d")?[i0..i1];
+        let f = &cr.applied_force()?[i0..i1];
+        let t = &t[i0..i1];
+        let caption = format!(
+            "{}: RMS(f - f_d)/RMS(f_d) = {}",
+            cr.title(),
+            num(cr.metrics.tracking_error)
+        );
+        let mut c = chart(panel, &caption, span(t), sym_range(&[fd, f], 0.1))?;
+        mesh(&mut c, "time [s]", "force [N]")?;
+        c.draw_series(LineSeries::new(
+            t.iter().copied().zip(f.iter().copied()),
+            fc.stroke_width(2),
+        ))?;
+        c.draw_series(LineSeries::new(
+            t.iter().copied().zip(fd.iter().copied()),
+            dc.stroke_width(2),
+        ))?;
+    }
+    root.present()?;
+    Ok(())
+}

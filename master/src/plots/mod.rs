@@ -1,0 +1,146 @@
+//! PNG plots of the study (SPEC section 5, the paper's Figs. 5, 8, 9, 12 and 13), drawn with
+//! `plotters` on its bitmap backend. Text is rasterized here with `ab_glyph` from the DejaVu Sans
+//! font embedded by the `dejavu` crate ([`Canvas`] wraps the bitmap backend and replaces its
+//! text drawing), so nothing is read from the system at run time: no font files, no fontconfig.
+//!
+//! [`write_study_plots`] writes every figure whose cases are present and skips the others.
+//!
+//! One file per concern: `canvas.rs` (the bitmap backend with embedded-font text), `style.rs`
+//! (colors, fonts, frames, axes, legends), and one file per figure.
+
+mod canvas;
+mod fig12;
+mod fig13;
+mod fig5;
+mod fig8;
+mod fig9;
+mod style;
+
+pub use canvas::Canvas;
+
+use crate::cosim::Record;
+use crate::study::{Case, Metrics};
+use canvas::fonts;
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::error::Error;
+use std::path::{Path, PathBuf};
+
+type DrawResult<T = ()> = Result<T, Box<dyn Error>>;
+type Area<'a> = DrawingArea<Canvas<'a>, Shift>;
+type Chart<'a, 'b> = ChartContext<'a, Canvas<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// Image size of every figure [px].
+pub const SIZE: (u32, u32) = (1200, 800);
+/// Length of the time window of the force-tracking and hysteresis figures [s].
+pub const WINDOW: f64 = 5.0;
+
+/// The font family asked for (every family is drawn with the embedded DejaVu Sans).
+const FONT: &str = "sans-serif";
+const TITLE_PX: u32 = 26;
+const SUBTITLE_PX: u32 = 17;
+const CAPTION_PX: u32 = 19;
+const DESC_PX: u32 = 19;
+const LABEL_PX: u32 = 16;
+const LEGEND_PX: u32 = 16;
+
+/// The figure files, in the order they are written.
+pub const FIG12: &str = "fig12_floor_accelerations.png";
+pub const FIG13: &str = "fig13_rms_acceleration.png";
+pub const FIG9: &str = "fig9_force_tracking.png";
+pub const FIG8: &str = "fig8_force_velocity.png";
+pub const FIG5: &str = "fig5_hysteresis.png";
+
+/// Write the study's PNG figures into `out_dir` (created if needed) and return the files
+/// written. `motion_name` is shown under each title, `stories` is the number of floors N.
+/// A figure whose cases are not all in `results` is skipped:
+/// - `fig12_floor_accelerations.png`: a_1 and a_N against time, (d) vs (b);
+/// - `fig13_rms_acceleration.png`: RMS absolute acceleration per floor, every case present;
+/// - `fig9_force_tracking.png`: f_d and the applied force (plant.f + plant.f_act) against time
+///   for (d) and (g), over the [`WINDOW`] s of the strongest ground motion;
+/// - `fig8_force_velocity.png`: f_d against the isolation-layer velocity for (g) and (d);
+/// - `fig5_hysteresis.png`: damper force against x_1 and against xd_1 for (c), (d), (e), as
+///   present (needs (d)), over the same window as Fig. 9.
+pub fn write_study_plots(
+    out_dir: &Path,
+    motion_name: &str,
+    stories: usize,
+    results: &[(Case, &Record, &Metrics)],
+) -> Result<Vec<PathBuf>, String> {
+    fonts()?;
+    std::fs::create_dir_all(out_dir)
+        .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
+    let find = |c: Case| {
+        results.iter().find(|r| r.0 == c).map(|r| CaseRef {
+            case: r.0,
+            rec: r.1,
+            metrics: r.2,
+        })
+    };
+    let n = stories.max(1);
+    let mut written = Vec::new();
+    let mut emit = |file: &str, draw: &dyn Fn(&Path) -> DrawResult| -> Result<(), String> {
+        let path = out_dir.join(file);
+        draw(&path).map_err(|e| format!("plotting {}: {e}", path.display()))?;
+        written.push(path);
+        Ok(())
+    };
+    if let (Some(d), Some(b)) = (find(Case::D), find(Case::B)) {
+        emit(FIG12, &|p| fig12::fig12(p, motion_name, n, &d, &b))?;
+    }
+    let present: Vec<CaseRef> = results
+        .iter()
+        .map(|r| CaseRef {
+            case: r.0,
+            rec: r.1,
+            metrics: r.2,
+        })
+        .collect();
+    if !present.is_empty() {
+        emit(FIG13, &|p| fig13::fig13(p, motion_name, n, &present))?;
+    }
+    if let (Some(d), Some(g)) = (find(Case::D), find(Case::G)) {
+        emit(FIG9, &|p| fig9::fig9(p, motion_name, &[d, g]))?;
+        emit(FIG8, &|p| fig8::fig8(p, motion_name, &[g, d]))?;
+    }
+    if find(Case::D).is_some() {
+        // Drawing order: (d) last, on top.
+        let loops: Vec<CaseRef> = [Case::E, Case::C, Case::D]
+            .into_iter()
+            .filter_map(find)
+            .collect();
+        emit(FIG5, &|p| fig5::fig5(p, motion_name, &loops))?;
+    }
+    Ok(written)
+}
+
+#[derive(Clone, Copy)]
+struct CaseRef<'a> {
+    case: Case,
+    rec: &'a Record,
+    metrics: &'a Metrics,
+}
+
+impl CaseRef<'_> {
+    fn col(&self, name: &str) -> DrawResult<Vec<f64>> {
+        self.rec.column(name).ok_or_else(|| {
+            format!(
+                "the record of case ({}) has no column \"{name}\"",
+                self.case.letter()
+            )
+            .into()
+        })
+    }
+
+    fn title(&self) -> String {
+        format!("({}) {}", self.case.letter(), self.case.label())
+    }
+
+    /// The force applied at the isolation layer: damper force plus ideal-actuator force.
+    fn applied_force(&self) -> DrawResult<Vec<f64>> {
+        let f = self.col("plant.f")?;
+        let a = self.col("plant.f_act")?;
+        Ok(f.iter().zip(&a).map(|(f, a)| f + a).collect())
+    }
+}
