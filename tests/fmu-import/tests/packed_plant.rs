@@ -2,10 +2,10 @@
 //! stepped, and compared bit for bit with the in-process `semiactive` plant: what the FMU
 //! computes is exactly the library's physics, through a real dlopen of the packed binary.
 
-use fmi::fmi2::import::Fmi2Import;
+mod common;
+
 use fmi::fmi2::instance::{CoSimulation, Common};
-use fmi::traits::FmiImport;
-use project_data::{packed_fmu, repo_root};
+use project_data::repo_root;
 use semiactive::damper::{Damper, LuGreParams};
 use semiactive::plant::{
     IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
@@ -13,18 +13,8 @@ use semiactive::plant::{
 use semiactive::structure::StructureFile;
 
 fn compare(fmu: &str, structure_file: &str, steps: usize) {
-    let import: Fmi2Import =
-        fmi::import::from_path(packed_fmu(fmu)).expect("the fmi crate loads the FMU");
-    let md = import.model_description();
-    assert_eq!(md.fmi_version, "2.0");
-    let vr = |name: &str| {
-        md.model_variables
-            .variables
-            .iter()
-            .find(|v| v.name == name)
-            .unwrap_or_else(|| panic!("{fmu} has no variable {name}"))
-            .value_reference
-    };
+    let import = common::import(fmu);
+    let vr = |name: &str| common::vr(&import, name);
     let structure =
         StructureFile::parse(&std::fs::read_to_string(repo_root().join(structure_file)).unwrap())
             .unwrap();
