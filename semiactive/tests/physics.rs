@@ -1,8 +1,8 @@
 //! Physics tests of the plant that compare with independent facts: the paper's matrices and
-//! modal frequencies, the LuGre invariant set (eq. 7), steady sliding (eq. 8), and the energy
-//! balance of the equations of motion.
+//! modal frequencies, the LuGre invariant set (eq. 7), steady sliding (eq. 8), the energy
+//! balance of the equations of motion, and the Bouc-Wen damper's own energy balance.
 
-use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
+use semiactive::damper::{BoucWenParams, BoucWenState, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
 use semiactive::plant::{
     IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
@@ -230,6 +230,21 @@ fn energy_balance_holds_with_the_lugre_damper() {
 }
 
 #[test]
+fn energy_balance_holds_with_the_bouc_wen_damper() {
+    let bw = BoucWenParams {
+        x0: 0.0,
+        ..BoucWenParams::SPENCER_1997
+    };
+    let (rel, share) = energy_balance(Damper::BoucWen(bw));
+    println!("energy residual with Bouc-Wen: {rel:e} of the input work; damper share {share:.3}");
+    assert!(rel.abs() < 1e-7, "relative energy residual {rel:e}");
+    assert!(
+        share > 0.05,
+        "the damper must dissipate a share of the input, got {share}"
+    );
+}
+
+#[test]
 fn locked_isolation_layer_keeps_floor_1_at_rest() {
     let mut cfg = config(Damper::LuGre(LuGreParams::TABLE_I_CONVERGED));
     cfg.isolation_locked = true;
@@ -281,37 +296,97 @@ fn voltage_is_clipped_to_zero_and_vmax() {
     assert_ne!(b.state(), d.state());
 }
 
+/// Spencer's Bouc-Wen damper as a mechanical network, at the plant's current state with the
+/// voltage `v`: (damper power f x1', viscous dissipation c1 y'^2 + c0 (x1' - y')^2, hysteretic
+/// power alpha z (x1' - y'), stored spring energy k1 (x1 - x0)^2/2 + k0 (x1 - y)^2/2). The
+/// damper power is the rate of the stored energy plus the two dissipations.
+fn bouc_wen_energy(p: &IsolatedPlant, b: &BoucWenParams, v: f64) -> [f64; 4] {
+    let n = p.stories();
+    let s = p.state();
+    let (x, xd) = (s[0], s[n]);
+    let state = BoucWenState::from_slice(&s[2 * n..]);
+    let r = b.rates(x, xd, state, v);
+    let yd = r.state_rates[0];
+    let u = state.u;
+    let (alpha, c0, c1) = (
+        b.alpha_a + b.alpha_b * u,
+        b.c0a + b.c0b * u,
+        b.c1a + b.c1b * u,
+    );
+    let rel = xd - yd;
+    [
+        r.force * xd,
+        c1 * yd * yd + c0 * rel * rel,
+        alpha * state.z * rel,
+        0.5 * b.k1 * (x - b.x0).powi(2) + 0.5 * b.k0 * (x - state.y).powi(2),
+    ]
+}
+
 #[test]
 fn bouc_wen_damper_dissipates_and_stays_finite() {
-    let mut cfg = config(Damper::BoucWen(BoucWenParams {
+    let bw = BoucWenParams {
         x0: 0.0,
         ..BoucWenParams::SPENCER_1997
-    }));
-    cfg.v_max = BoucWenParams::V_MAX;
-    let (rel, share) = {
-        let mut work = 0.0;
-        let mut input = 0.0;
-        let mut p = IsolatedPlant::new(cfg).unwrap();
-        let mut scratch = vec![0.0; p.dim()];
-        let ag = BandLimitedRandom {
-            duration: 2.0,
-            ..Default::default()
-        }
-        .samples();
-        for k in 0..ag.len() - 1 {
-            let u = PlantInputs {
-                ag: 5.0 * ag[k],
-                v: 1.0,
-                f_act: 0.0,
-            };
-            let before = p.powers(&u, &mut scratch);
-            p.step(&u, 1e-3).unwrap();
-            let after = p.powers(&u, &mut scratch);
-            work += 0.5e-3 * (before.2 + after.2);
-            input += 0.5e-3 * (before.0 + after.0);
-            assert!(p.state().iter().all(|v| v.is_finite()));
-        }
-        (work, work / input)
     };
-    assert!(rel > 0.0 && share > 0.0, "damper work {rel}, share {share}");
+    let mut cfg = config(Damper::BoucWen(bw));
+    cfg.v_max = BoucWenParams::V_MAX;
+    let v = 1.0;
+    // Simpson's rule on a 0.1 ms grid (inputs held over each 1 ms step).
+    let sub = 10;
+    let dt = 1e-3 / sub as f64;
+    let (mut work, mut input, mut viscous, mut hysteretic) = (0.0, 0.0, 0.0, 0.0);
+    let mut p = IsolatedPlant::new(cfg).unwrap();
+    let stored0 = bouc_wen_energy(&p, &bw, v)[3];
+    let mut scratch = vec![0.0; p.dim()];
+    let ag = BandLimitedRandom {
+        duration: 2.0,
+        ..Default::default()
+    }
+    .samples();
+    for k in 0..ag.len() - 1 {
+        let u = PlantInputs {
+            ag: 5.0 * ag[k],
+            v,
+            f_act: 0.0,
+        };
+        let mut prev = (p.powers(&u, &mut scratch), bouc_wen_energy(&p, &bw, v));
+        for _ in 0..sub / 2 {
+            p.step(&u, dt).unwrap();
+            let mid = (p.powers(&u, &mut scratch), bouc_wen_energy(&p, &bw, v));
+            p.step(&u, dt).unwrap();
+            let end = (p.powers(&u, &mut scratch), bouc_wen_energy(&p, &bw, v));
+            let simpson = |f: &dyn Fn(&((f64, f64, f64), [f64; 4])) -> f64| {
+                2.0 * dt / 6.0 * (f(&prev) + 4.0 * f(&mid) + f(&end))
+            };
+            work += simpson(&|q| q.0 .2);
+            input += simpson(&|q| q.0 .0);
+            viscous += simpson(&|q| q.1[1]);
+            hysteretic += simpson(&|q| q.1[2]);
+            prev = end;
+        }
+        assert!(p.state().iter().all(|v| v.is_finite()));
+    }
+    let share = work / input;
+    assert!(
+        work > 0.0 && share > 0.0,
+        "damper work {work}, share {share}"
+    );
+    // Independent of the plant's integration of f: the damper's work is its stored spring
+    // energy plus the work of its dashpots and of its hysteretic element, with y, z, u as
+    // integrated (measured residual ~5e-10; the hysteretic part is tiny at this amplitude, so
+    // only its presence in the balance is checked, not its sign).
+    let stored = bouc_wen_energy(&p, &bw, v)[3] - stored0;
+    let residual = work - stored - viscous - hysteretic;
+    println!(
+        "Bouc-Wen damper: work {work:.4e} J = stored {stored:.3e} + viscous {viscous:.4e} + hysteretic {hysteretic:.4e}, residual {:.1e} of the work",
+        residual / work
+    );
+    assert!(
+        residual.abs() < 1e-7 * work,
+        "damper energy residual {residual:e} J of {work:e} J"
+    );
+    assert!(
+        viscous > 0.0,
+        "the dashpots must dissipate, got {viscous:e} J"
+    );
 }
