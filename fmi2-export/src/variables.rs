@@ -253,6 +253,25 @@ pub type Range = (Option<f64>, Option<f64>);
 pub const NON_NEGATIVE: Range = (Some(0.0), None);
 pub const UNBOUNDED: Range = (None, None);
 
+/// The causality, variability and initial attribute of a kind of variable.
+type Role = (Causality, Variability, Option<Initial>);
+const FIXED_PARAMETER: Role = (
+    Causality::Parameter,
+    Variability::Fixed,
+    Some(Initial::Exact),
+);
+const CALCULATED_PARAMETER: Role = (
+    Causality::CalculatedParameter,
+    Variability::Fixed,
+    Some(Initial::Calculated),
+);
+const INPUT: Role = (Causality::Input, Variability::Continuous, None);
+const OUTPUT: Role = (
+    Causality::Output,
+    Variability::Continuous,
+    Some(Initial::Calculated),
+);
+
 /// The variables of one model, in value-reference order, built with the methods below, each of
 /// which returns the value reference (= index) of what it added. Every unit a variable names must
 /// be in the table's unit registry ([`VariableTable::with_units`]); the model description
@@ -354,7 +373,7 @@ impl VariableTable {
         }
     }
 
-    /// A Real parameter (fixed unless `tunable`) with start value and optional range.
+    /// A fixed Real parameter with start value and range.
     pub fn parameter(
         &mut self,
         name: &str,
@@ -363,19 +382,7 @@ impl VariableTable {
         range: Range,
         description: &str,
     ) -> Vr {
-        self.push(Variable {
-            start: Some(start),
-            min: range.0,
-            max: range.1,
-            ..Variable::new(
-                name,
-                description,
-                Causality::Parameter,
-                Variability::Fixed,
-                Some(Initial::Exact),
-                VarType::Real { unit },
-            )
-        })
+        self.real(FIXED_PARAMETER, name, unit, Some(start), range, description)
     }
 
     /// An array of Real parameters `name[1..]`, one per entry of `starts`.
@@ -447,19 +454,7 @@ impl VariableTable {
         range: Range,
         description: &str,
     ) -> Vr {
-        self.push(Variable {
-            start: Some(start),
-            min: range.0,
-            max: range.1,
-            ..Variable::new(
-                name,
-                description,
-                Causality::Input,
-                Variability::Continuous,
-                None,
-                VarType::Real { unit },
-            )
-        })
+        self.real(INPUT, name, unit, Some(start), range, description)
     }
 
     /// An array of continuous Real inputs `name[1..=n]`, start 0.
@@ -484,17 +479,9 @@ impl VariableTable {
         dependencies: &[Vr],
         description: &str,
     ) -> Vr {
-        self.push(Variable {
-            dependencies: Some(dependencies.to_vec()),
-            ..Variable::new(
-                name,
-                description,
-                Causality::Output,
-                Variability::Continuous,
-                Some(Initial::Calculated),
-                VarType::Real { unit },
-            )
-        })
+        let vr = self.real(OUTPUT, name, unit, None, UNBOUNDED, description);
+        self.vars[vr.index()].dependencies = Some(dependencies.to_vec());
+        vr
     }
 
     /// An array of continuous Real outputs `name[1..=n]`, each with the same `dependencies`.
@@ -518,14 +505,39 @@ impl VariableTable {
         unit: Option<&'static str>,
         description: &str,
     ) -> Vr {
-        self.push(Variable::new(
+        self.real(
+            CALCULATED_PARAMETER,
             name,
+            unit,
+            None,
+            UNBOUNDED,
             description,
-            Causality::CalculatedParameter,
-            Variability::Fixed,
-            Some(Initial::Calculated),
-            VarType::Real { unit },
-        ))
+        )
+    }
+
+    /// A Real variable of `role`.
+    fn real(
+        &mut self,
+        (causality, variability, initial): Role,
+        name: &str,
+        unit: Option<&'static str>,
+        start: Option<f64>,
+        range: Range,
+        description: &str,
+    ) -> Vr {
+        self.push(Variable {
+            start,
+            min: range.0,
+            max: range.1,
+            ..Variable::new(
+                name,
+                description,
+                causality,
+                variability,
+                initial,
+                VarType::Real { unit },
+            )
+        })
     }
 
     /// The start values of every variable, in value-reference order.
