@@ -483,12 +483,12 @@ impl ClosedLoop {
     /// Run from t = 0 over the samples of `ag` (step h), recording `plant_rec` and `ctrl_rec`
     /// (output names) at every `decimation`-th communication point. The FMUs are terminated and
     /// freed however the run ends.
-    pub fn run(
+    pub fn run<S: AsRef<str>>(
         &mut self,
         ag: &[f64],
         h: f64,
-        plant_rec: &[&str],
-        ctrl_rec: &[&str],
+        plant_rec: &[S],
+        ctrl_rec: &[S],
         decimation: usize,
     ) -> Result<Record, String> {
         let (rec, err) = self.run_keeping_partial(ag, h, plant_rec, ctrl_rec, decimation)?;
@@ -501,12 +501,12 @@ impl ClosedLoop {
     /// Like [`ClosedLoop::run`], but a failure during the run (any FMU status worse than warning)
     /// returns the rows recorded up to it together with the error. `Err` only for a failure before
     /// the first step (a variable that does not exist, a failed initialization).
-    pub fn run_keeping_partial(
+    pub fn run_keeping_partial<S: AsRef<str>>(
         &mut self,
         ag: &[f64],
         h: f64,
-        plant_rec: &[&str],
-        ctrl_rec: &[&str],
+        plant_rec: &[S],
+        ctrl_rec: &[S],
         decimation: usize,
     ) -> Result<(Record, Option<String>), String> {
         let mut rec = Record::new(plant_rec, ctrl_rec);
@@ -529,12 +529,12 @@ impl ClosedLoop {
     /// `ctrl_rec` to `on_sample` instead of keeping them. Returns the failure during the run (of
     /// an FMU or of `on_sample`), `Err` only for one before the first step. The FMUs are
     /// terminated and freed however the run ends.
-    pub fn run_each(
+    pub fn run_each<S: AsRef<str>>(
         &mut self,
         ag: impl IntoIterator<Item = f64>,
         h: f64,
-        plant_rec: &[&str],
-        ctrl_rec: &[&str],
+        plant_rec: &[S],
+        ctrl_rec: &[S],
         decimation: usize,
         mut on_sample: impl FnMut(&Sample) -> Result<(), String>,
     ) -> Result<Option<String>, String> {
@@ -546,11 +546,11 @@ impl ClosedLoop {
         ];
         let p_vrs: Vec<u32> = plant_rec
             .iter()
-            .map(|n| self.plant.real_vr(n, &any))
+            .map(|n| self.plant.real_vr(n.as_ref(), &any))
             .collect::<Result<_, _>>()?;
         let c_vrs: Vec<u32> = ctrl_rec
             .iter()
-            .map(|n| self.controller.real_vr(n, &any))
+            .map(|n| self.controller.real_vr(n.as_ref(), &any))
             .collect::<Result<_, _>>()?;
         if let Err(e) = self
             .plant

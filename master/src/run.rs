@@ -94,9 +94,7 @@ pub fn run(opts: &RunOptions, m: &Motion, h: f64) -> Result<(), String> {
     );
     lp.progress = Some(pb.clone());
     let t0 = std::time::Instant::now();
-    let prs: Vec<&str> = pr.iter().map(String::as_str).collect();
-    let crs: Vec<&str> = cr.iter().map(String::as_str).collect();
-    let (rec, err) = lp.run_keeping_partial(&m.ag, h, &prs, &crs, opts.decimation)?;
+    let (rec, err) = lp.run_keeping_partial(&m.ag, h, &pr, &cr, opts.decimation)?;
     pb.finish_and_clear();
     let elapsed = t0.elapsed().as_secs_f64();
     let out = &opts.out;

@@ -271,8 +271,11 @@ pub struct CaseOutcome {
     pub error: Option<String>,
 }
 
+/// A case's full record and its metrics, or why it failed.
+pub type CaseRun = Result<(Record, Metrics), String>;
+
 /// Run one case; returns the full record and its metrics.
-pub fn run_case(cfg: &StudyConfig, case: Case) -> Result<(Record, Metrics), String> {
+pub fn run_case(cfg: &StudyConfig, case: Case) -> CaseRun {
     let o = run_case_keeping_partial(cfg, case)?;
     match o.error {
         None => Ok((o.record, o.metrics)),
@@ -295,10 +298,8 @@ pub fn run_case_keeping_partial(cfg: &StudyConfig, case: Case) -> Result<CaseOut
     let (to_ctrl, to_plant) = standard_connections(cfg.stories, setup.ideal_output);
     let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)?;
     let (p, c) = recorded(cfg.stories);
-    let pr: Vec<&str> = p.iter().map(String::as_str).collect();
-    let cr: Vec<&str> = c.iter().map(String::as_str).collect();
     let (record, error) = lp
-        .run_keeping_partial(&cfg.ag, cfg.h, &pr, &cr, 1)
+        .run_keeping_partial(&cfg.ag, cfg.h, &p, &c, 1)
         .map_err(|e| format!("case ({}): {e}", case.letter()))?;
     let metrics = Metrics::from_record(&record, cfg.stories);
     Ok(CaseOutcome {
@@ -314,11 +315,7 @@ pub fn available_threads() -> usize {
 }
 
 /// Run `cases` on up to `threads` threads (each case loads its own FMU instances).
-pub fn run_cases(
-    cfg: &StudyConfig,
-    cases: &[Case],
-    threads: usize,
-) -> Vec<(Case, Result<(Record, Metrics), String>)> {
+pub fn run_cases(cfg: &StudyConfig, cases: &[Case], threads: usize) -> Vec<(Case, CaseRun)> {
     run_cases_with(cfg, cases, threads, run_case)
 }
 

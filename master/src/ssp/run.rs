@@ -92,9 +92,7 @@ pub fn run_ssp(path: &Path, selection: &str, ag: &[f64], h: f64) -> Result<Recor
         }
         let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)
             .map_err(|e| format!("{what}: {e}"))?;
-        let prs: Vec<&str> = pr.iter().map(String::as_str).collect();
-        let crs: Vec<&str> = cr.iter().map(String::as_str).collect();
-        lp.run(ag, h, &prs, &crs, 1)
+        lp.run(ag, h, &pr, &cr, 1)
     })();
     let _ = std::fs::remove_dir_all(&dir);
     result

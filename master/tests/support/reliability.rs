@@ -203,9 +203,7 @@ pub fn run_loop(
     }));
     let period = ag.len().saturating_sub(1).max(1);
     let tiled = (0..steps).map(|k| if k < ag.len() { ag[k] } else { ag[k % period] });
-    let p: Vec<&str> = plant_rec.iter().map(String::as_str).collect();
-    let c: Vec<&str> = ctrl_rec.iter().map(String::as_str).collect();
-    match lp.run_each(tiled, H, &p, &c, 1, on_step)? {
+    match lp.run_each(tiled, H, plant_rec, ctrl_rec, 1, on_step)? {
         None => Ok(()),
         Some(e) => Err(e),
     }
