@@ -334,38 +334,41 @@ fn bouc_wen_damper_dissipates_and_stays_finite() {
     // Simpson's rule on a 0.1 ms grid (inputs held over each 1 ms step).
     let sub = 10;
     let dt = 1e-3 / sub as f64;
-    let (mut work, mut input, mut viscous, mut hysteretic) = (0.0, 0.0, 0.0, 0.0);
     let mut p = IsolatedPlant::new(cfg).unwrap();
     let stored0 = bouc_wen_energy(&p, &bw, v)[3];
     let mut scratch = vec![0.0; p.dim()];
+    // [input power, damper power f x1', viscous, hysteretic] at the current state.
+    let mut powers = |p: &IsolatedPlant, u: &PlantInputs| {
+        let (input, _, damper) = p.powers(u, &mut scratch);
+        let e = bouc_wen_energy(p, &bw, v);
+        [input, damper, e[1], e[2]]
+    };
+    let mut total = [0.0; 4];
     let ag = BandLimitedRandom {
         duration: 2.0,
         ..Default::default()
     }
     .samples();
-    for k in 0..ag.len() - 1 {
+    for &a in &ag[..ag.len() - 1] {
         let u = PlantInputs {
-            ag: 5.0 * ag[k],
+            ag: 5.0 * a,
             v,
             f_act: 0.0,
         };
-        let mut prev = (p.powers(&u, &mut scratch), bouc_wen_energy(&p, &bw, v));
+        let mut prev = powers(&p, &u);
         for _ in 0..sub / 2 {
             p.step(&u, dt).unwrap();
-            let mid = (p.powers(&u, &mut scratch), bouc_wen_energy(&p, &bw, v));
+            let mid = powers(&p, &u);
             p.step(&u, dt).unwrap();
-            let end = (p.powers(&u, &mut scratch), bouc_wen_energy(&p, &bw, v));
-            let simpson = |f: &dyn Fn(&((f64, f64, f64), [f64; 4])) -> f64| {
-                2.0 * dt / 6.0 * (f(&prev) + 4.0 * f(&mid) + f(&end))
-            };
-            work += simpson(&|q| q.0 .2);
-            input += simpson(&|q| q.0 .0);
-            viscous += simpson(&|q| q.1[1]);
-            hysteretic += simpson(&|q| q.1[2]);
+            let end = powers(&p, &u);
+            for i in 0..4 {
+                total[i] += 2.0 * dt / 6.0 * (prev[i] + 4.0 * mid[i] + end[i]);
+            }
             prev = end;
         }
         assert!(p.state().iter().all(|v| v.is_finite()));
     }
+    let [input, work, viscous, hysteretic] = total;
     let share = work / input;
     assert!(
         work > 0.0 && share > 0.0,
