@@ -83,6 +83,21 @@ impl fmt::Display for IntegrationError {
     }
 }
 
+/// Checks a state vector handed in from outside (a restored FMU state): `len` entries, all
+/// finite. `what` names it in the message ("plant state").
+pub fn check_state(what: &str, state: &[f64], len: usize) -> Result<(), String> {
+    if state.len() != len {
+        return Err(format!(
+            "{what} has {} entries, expected {len}",
+            state.len()
+        ));
+    }
+    if state.iter().any(|v| !v.is_finite()) {
+        return Err(format!("{what} holds a NaN or infinite value"));
+    }
+    Ok(())
+}
+
 /// Counters, for benchmarks and diagnostics.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Stats {

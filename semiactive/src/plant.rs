@@ -7,7 +7,7 @@
 //! carries floor 1, so the damper sees no motion.
 
 use crate::damper::Damper;
-use crate::integrator::{Dopri5, IntegrationError};
+use crate::integrator::{check_state, Dopri5, IntegrationError};
 use crate::params::{non_negative, positive, InvalidParameter};
 use crate::structure::ShearBuilding;
 
@@ -150,16 +150,7 @@ impl IsolatedPlant {
 
     /// Set the state (length must match); also forgets the integrator's carried step size.
     pub fn set_state(&mut self, y: &[f64]) -> Result<(), String> {
-        if y.len() != self.y.len() {
-            return Err(format!(
-                "plant state has {} entries, expected {}",
-                y.len(),
-                self.y.len()
-            ));
-        }
-        if y.iter().any(|v| !v.is_finite()) {
-            return Err("plant state holds a NaN or infinite value".into());
-        }
+        check_state("plant state", y, self.y.len())?;
         self.y.copy_from_slice(y);
         self.solver.restart();
         Ok(())

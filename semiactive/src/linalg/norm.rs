@@ -137,14 +137,15 @@ pub fn hinf_norm(
             .iter()
             .map(|z| z.im.abs())
             .collect();
+        let bracket = |lower: f64, peak: f64| NormResult {
+            norm: 0.5 * (lower + level),
+            lower,
+            upper: level,
+            peak_frequency: peak,
+            iterations: it,
+        };
         if ws.is_empty() {
-            return Ok(NormResult {
-                norm: 0.5 * (lower + level),
-                lower,
-                upper: level,
-                peak_frequency: peak,
-                iterations: it,
-            });
+            return Ok(bracket(lower, peak));
         }
         ws.push(0.0);
         ws.sort_by(f64::total_cmp);
@@ -165,13 +166,7 @@ pub fn hinf_norm(
         if !improved {
             // Only spurious or numerically coalesced crossings remain: the peak is resolved to
             // the working accuracy (the level-set test is at (1 + 2 tol) of an attained gain).
-            return Ok(NormResult {
-                norm: 0.5 * (lower + level),
-                lower,
-                upper: level,
-                peak_frequency: peak,
-                iterations: it,
-            });
+            return Ok(bracket(lower, peak));
         }
     }
     Err(DesignError::NoConvergence {
