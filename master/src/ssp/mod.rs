@@ -89,19 +89,6 @@ mod tests {
     use super::*;
     use crate::cosim::Value;
     use crate::study::{run_case, StudyConfig};
-    use std::path::PathBuf;
-
-    fn fmu(name: &str) -> PathBuf {
-        let p = Path::new(env!("CARGO_MANIFEST_DIR"))
-            .join("../target/fmu")
-            .join(format!("{name}.fmu"));
-        assert!(
-            p.exists(),
-            "{} is missing: run `cargo run --release -p packer` first",
-            p.display()
-        );
-        p
-    }
 
     #[test]
     fn parameter_set_round_trip() {
@@ -120,7 +107,10 @@ mod tests {
 
     #[test]
     fn archive_runs_like_the_study() {
-        let (plant, ctrl) = (fmu("IsolatedStructure"), fmu("MRDamperController"));
+        let (plant, ctrl) = (
+            project_data::packed_fmu("IsolatedStructure"),
+            project_data::packed_fmu("MRDamperController"),
+        );
         let out = std::env::temp_dir().join(format!("ssp-unit-{}.ssp", std::process::id()));
         let opts = WriteOptions {
             plant_fmu: plant.clone(),

@@ -21,16 +21,6 @@ pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-pub fn fmu_path(name: &str) -> PathBuf {
-    let p = repo().join("target/fmu").join(format!("{name}.fmu"));
-    assert!(
-        p.exists(),
-        "{} is missing: run `cargo run --release -p packer` first",
-        p.display()
-    );
-    p
-}
-
 /// Seeded normal deviates: SplitMix64 for uniform bits, Box-Muller for the pairs.
 pub struct Gauss {
     state: u64,
@@ -126,8 +116,14 @@ impl LoopSpec {
 
 /// Load and parameterize the two FMUs of a case.
 pub fn load_pair(spec: &LoopSpec, tag: &str) -> Result<(Fmu, Fmu), String> {
-    let mut plant = Fmu::load(&format!("plant{tag}"), &fmu_path("IsolatedStructure"))?;
-    let mut ctrl = Fmu::load(&format!("controller{tag}"), &fmu_path("MRDamperController"))?;
+    let mut plant = Fmu::load(
+        &format!("plant{tag}"),
+        &project_data::packed_fmu("IsolatedStructure"),
+    )?;
+    let mut ctrl = Fmu::load(
+        &format!("controller{tag}"),
+        &project_data::packed_fmu("MRDamperController"),
+    )?;
     let setup = spec.case.setup(V_MAX);
     plant.set_parameters(&setup.plant)?;
     plant.set_parameters(&spec.plant_params)?;
@@ -637,7 +633,10 @@ pub fn design_model_params(name: &str, factor: f64, defaults: &[f64]) -> Vec<(St
 /// The controller's default m[i] and k[i] (read from a fresh instance).
 pub fn design_defaults() -> Result<(Vec<f64>, Vec<f64>), String> {
     use fmi::schema::fmi2::Causality;
-    let mut c = Fmu::load("controller-defaults", &fmu_path("MRDamperController"))?;
+    let mut c = Fmu::load(
+        "controller-defaults",
+        &project_data::packed_fmu("MRDamperController"),
+    )?;
     c.initialize(0.0)?;
     let mut read = |n: &str| -> Result<Vec<f64>, String> {
         let vrs: Vec<u32> = (1..=STORIES)
