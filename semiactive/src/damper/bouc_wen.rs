@@ -31,11 +31,11 @@ pub struct BoucWenParams {
 /// The internal state of the Bouc-Wen model.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct BoucWenState {
-    /// Internal displacement y [m].
+    /// Internal displacement y \[m\].
     pub y: f64,
-    /// Evolutionary variable z [m].
+    /// Evolutionary variable z \[m\].
     pub z: f64,
-    /// Filtered voltage u [V].
+    /// Filtered voltage u \[V\].
     pub u: f64,
 }
 

@@ -20,7 +20,7 @@ const PISTON_SCALE: f64 = 1e-2;
 #[derive(Clone, Debug, PartialEq)]
 pub struct DrivenConfig {
     pub damper: Damper,
-    /// Largest voltage the driver applies [V]; v is clipped to [0, vMax].
+    /// Largest voltage the driver applies \[V\]; v is clipped to [0, vMax].
     pub v_max: f64,
     pub rel_tol: f64,
     pub abs_tol: f64,
@@ -44,7 +44,7 @@ pub struct DrivenDamper {
 }
 
 impl DrivenDamper {
-    /// The damper at its initial state for the piston at `x0` [m] and the voltage `v0` [V].
+    /// The damper at its initial state for the piston at `x0` \[m\] and the voltage `v0` \[V\].
     pub fn new(config: DrivenConfig, x0: f64, v0: f64) -> Self {
         let damper = config.damper;
         let mut scale = vec![PISTON_SCALE];
@@ -74,7 +74,7 @@ impl DrivenDamper {
         &self.s[1..1 + self.config.damper.state_len()]
     }
 
-    /// The force [N] at the current state with the piston at `x`, velocity `xd` and voltage `v`
+    /// The force \[N\] at the current state with the piston at `x`, velocity `xd` and voltage `v`
     /// (clipped).
     pub fn force(&self, x: f64, xd: f64, v: f64) -> f64 {
         let mut ds = [0.0; MAX_DAMPER_STATES];

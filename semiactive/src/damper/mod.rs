@@ -55,7 +55,7 @@ impl Selector for DamperModel {
 }
 
 /// The internal state of a damper model, named. Flat, as the integrators hold it, it is
-/// LuGre [z] and Bouc-Wen [y, z, u] ([`Damper::read_state`], [`DamperState::write`]).
+/// LuGre `[z]` and Bouc-Wen `[y, z, u]` ([`Damper::read_state`], [`DamperState::write`]).
 /// (`[y, z, u]` is spelled out once, in [`BoucWenState::from_slice`].)
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum DamperState {
@@ -95,14 +95,6 @@ pub enum Damper {
 }
 
 impl Damper {
-    pub fn model(&self) -> DamperModel {
-        match self {
-            Damper::None => DamperModel::None,
-            Damper::LuGre(_) => DamperModel::LuGre,
-            Damper::BoucWen(_) => DamperModel::BoucWen,
-        }
-    }
-
     pub fn state_len(&self) -> usize {
         match self {
             Damper::None => 0,
@@ -111,8 +103,8 @@ impl Damper {
         }
     }
 
-    /// The state the damper starts from with the piston at `x0` [m] and the (clipped) voltage
-    /// `v0` [V]: LuGre z = 0; Bouc-Wen y = x0 (spring k0 relaxed), z = 0, u = v0 (the voltage
+    /// The state the damper starts from with the piston at `x0` \[m\] and the (clipped) voltage
+    /// `v0` \[V\]: LuGre z = 0; Bouc-Wen y = x0 (spring k0 relaxed), z = 0, u = v0 (the voltage
     /// filter in steady state).
     pub fn initial_state(&self, x0: f64, v0: f64) -> DamperState {
         match self {
