@@ -1,16 +1,17 @@
 //! One closed-loop communication step of case (d) (LuGre damper, bilinear H-infinity + adaptive
 //! inverse), h = 1 ms, in the order of SPEC 4:
-//! - `fmi`: the packed FMUs loaded with the `fmi` crate through `master::cosim::Fmu`, the same
-//!   calls as `ClosedLoop::run_keeping_partial` without recording (fmi2SetReal ag; fmi2GetReal
+//! - `fmi`: the packed FMUs loaded with the `fmi` crate, one communication point of the master's
+//!   own loop without recording (`ClosedLoop::exchange` and `advance`: fmi2SetReal ag; fmi2GetReal
 //!   plant x, xd, f; fmi2SetReal controller; fmi2GetReal v; fmi2SetReal plant v; fmi2DoStep both);
 //! - `in_process`: `IsolatedPlant` + `MrDamperController` called directly in the same order.
+//!
 //! The ratio fmi / in_process - 1 is the FMI boundary overhead (target <= 20 %). The `*_only`
 //! benchmarks split it per FMU.
 
 use benches::{controller, damper, excitation, fmus, four_story, plant, recorded_samples};
 use criterion::{criterion_group, criterion_main, Criterion};
 use fmi::schema::fmi2::Causality;
-use master::cosim::{standard_connections, Fmu, Value};
+use master::cosim::{standard_connections, ClosedLoop, Fmu, Value};
 use semiactive::controller::{ControllerInputs, ControllerOutputs, ForceLaw};
 use semiactive::plant::{PlantInputs, PlantOutputs};
 use semiactive::voltage::VoltageLaw;
@@ -29,8 +30,6 @@ fn load_case_d() -> (Fmu, Fmu) {
         .unwrap();
     c.set_parameter("forceLaw", Value::Integer(1)).unwrap();
     c.set_parameter("voltageLaw", Value::Integer(1)).unwrap();
-    p.initialize(0.0).unwrap();
-    c.initialize(0.0).unwrap();
     (p, c)
 }
 
@@ -40,43 +39,21 @@ fn closed_loop(cr: &mut Criterion) {
 
     // Through the FMI C interface.
     {
-        let (mut p, mut c) = load_case_d();
+        let (p, c) = load_case_d();
         let (to_ctrl, to_plant) = standard_connections(4, None);
-        let from_p: Vec<u32> = to_ctrl
-            .iter()
-            .map(|x| p.real_vr(&x.from, OUTPUT).unwrap())
-            .collect();
-        let to_c: Vec<u32> = to_ctrl
-            .iter()
-            .map(|x| c.real_vr(&x.to, INPUT).unwrap())
-            .collect();
-        let from_c: Vec<u32> = to_plant
-            .iter()
-            .map(|x| c.real_vr(&x.from, OUTPUT).unwrap())
-            .collect();
-        let to_p: Vec<u32> = to_plant
-            .iter()
-            .map(|x| p.real_vr(&x.to, INPUT).unwrap())
-            .collect();
-        let ag_vr = p.real_vr("ag", INPUT).unwrap();
-        let mut buf = vec![0.0; from_p.len()];
+        let mut lp = ClosedLoop::new(p, c, &to_ctrl, &to_plant).unwrap();
+        lp.initialize().unwrap();
         let mut k = 0usize;
         g.bench_function("fmi", |b| {
             b.iter(|| {
                 let t = k as f64 * H;
-                p.set_reals(&[ag_vr], &[ag[k % ag.len()]], t).unwrap();
-                p.get_reals(&from_p, &mut buf, t).unwrap();
-                c.set_reals(&to_c, &buf, t).unwrap();
-                c.get_reals(&from_c, &mut buf[..1], t).unwrap();
-                p.set_reals(&to_p, &buf[..1], t).unwrap();
-                p.do_step(t, H).unwrap();
-                c.do_step(t, H).unwrap();
+                lp.exchange(k, t, ag[k % ag.len()]).unwrap();
+                lp.advance(t, H).unwrap();
                 k += 1;
-                black_box(buf[0])
+                black_box(k)
             })
         });
-        p.terminate();
-        c.terminate();
+        lp.terminate();
     }
 
     // The same models in process, same order.
@@ -119,6 +96,8 @@ fn closed_loop(cr: &mut Criterion) {
     // get v; doStep), through the interface and in process.
     {
         let (mut p, mut c) = load_case_d();
+        p.initialize(0.0).unwrap();
+        c.initialize(0.0).unwrap();
         let (to_ctrl, _) = standard_connections(4, None);
         let from_p: Vec<u32> = to_ctrl
             .iter()

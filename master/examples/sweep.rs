@@ -1,4 +1,5 @@
-//! Run a parameter sweep (`master::sweep`) and write its CSV, until `cosim sweep` exists:
+//! Run a parameter sweep (`master::sweep`) and write its CSV, like `cosim sweep` but with the
+//! motion naming and the `--ag-out` file that scripts/dask_sweep.py and its test use:
 //!
 //! ```text
 //! cargo run --release -q -p master --example sweep -- --duration 3 --pga 1,2 \

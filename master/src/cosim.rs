@@ -1,12 +1,12 @@
 //! Co-simulation of FMI 2.0 Co-Simulation FMUs loaded through the `fmi` crate, in the order of
 //! SPEC section 4, with a fixed communication step.
 //!
-//! At each communication point t_k: set the ground motion ag(t_k) on the FMUs that have it, then
-//! for each FMU in order (plant first, then controller) set its inputs from the connections
-//! (reading the source FMU's outputs as they are now) ... in detail, with the plant and the
-//! controller: read the plant's outputs, set the controller's inputs, read the controller's
-//! outputs (v, which depend on those inputs), set the plant's inputs, then doStep every FMU
-//! from t_k to t_k + h.
+//! [`Fmu`] is one loaded instance (archive checked, extracted once per file, FMU messages kept
+//! for the errors). [`ClosedLoop`] is the one stepping loop of every closed-loop run: at each
+//! communication point t_k it sets ag(t_k) on the plant, reads the plant's outputs, sets the
+//! controller's inputs from them (through an optional [`Measurement`] hook), reads the
+//! controller's outputs (which depend on those inputs), sets the plant's inputs, records, then
+//! doSteps the plant and the controller from t_k to t_k + h.
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -552,15 +552,7 @@ impl ClosedLoop {
             .iter()
             .map(|n| self.controller.real_vr(n.as_ref(), &any))
             .collect::<Result<_, _>>()?;
-        if let Err(e) = self
-            .plant
-            .initialize(0.0)
-            .and_then(|_| self.controller.initialize(0.0))
-        {
-            self.plant.terminate();
-            self.controller.terminate();
-            return Err(e);
-        }
+        self.initialize()?;
         let mut pv = vec![0.0; p_vrs.len()];
         let mut cv = vec![0.0; c_vrs.len()];
         let decimation = decimation.max(1);
@@ -569,20 +561,7 @@ impl ClosedLoop {
             let mut k = 0;
             while let Some(a) = ag.next() {
                 let t = k as f64 * h;
-                self.plant.set_reals(&[self.ag_vr], &[a], t)?;
-                // SPEC 4: plant outputs -> controller inputs -> controller outputs -> plant inputs.
-                let n = self.to_ctrl.0.len();
-                self.plant
-                    .get_reals(&self.to_ctrl.0, &mut self.buf[..n], t)?;
-                if let Some(m) = &mut self.measurement {
-                    m.measure(k, &mut self.buf[..n]);
-                }
-                self.controller
-                    .set_reals(&self.to_ctrl.1, &self.buf[..n], t)?;
-                let m = self.to_plant.0.len();
-                self.controller
-                    .get_reals(&self.to_plant.0, &mut self.buf[..m], t)?;
-                self.plant.set_reals(&self.to_plant.1, &self.buf[..m], t)?;
+                self.exchange(k, t, a)?;
                 if k % decimation == 0 {
                     self.plant.get_reals(&p_vrs, &mut pv, t)?;
                     self.controller.get_reals(&c_vrs, &mut cv, t)?;
@@ -602,14 +581,56 @@ impl ClosedLoop {
                         pb.inc(1);
                     }
                 }
-                self.plant.do_step(t, h)?;
-                self.controller.do_step(t, h)?;
+                self.advance(t, h)?;
                 k += 1;
             }
             Ok(())
         })();
+        self.terminate();
+        Ok(result.err())
+    }
+
+    /// Initialize both FMUs at t = 0 with the parameters set on them; if either fails, both are
+    /// terminated.
+    pub fn initialize(&mut self) -> Result<(), String> {
+        let r = self
+            .plant
+            .initialize(0.0)
+            .and_then(|_| self.controller.initialize(0.0));
+        if r.is_err() {
+            self.terminate();
+        }
+        r
+    }
+
+    /// Communication point k at time t (SPEC section 4): set ag(t) on the plant, read the
+    /// plant's outputs, set the controller's inputs from them (through the measurement hook),
+    /// read the controller's outputs and set the plant's inputs from them.
+    pub fn exchange(&mut self, k: usize, t: f64, ag: f64) -> Result<(), String> {
+        self.plant.set_reals(&[self.ag_vr], &[ag], t)?;
+        let n = self.to_ctrl.0.len();
+        self.plant
+            .get_reals(&self.to_ctrl.0, &mut self.buf[..n], t)?;
+        if let Some(m) = &mut self.measurement {
+            m.measure(k, &mut self.buf[..n]);
+        }
+        self.controller
+            .set_reals(&self.to_ctrl.1, &self.buf[..n], t)?;
+        let m = self.to_plant.0.len();
+        self.controller
+            .get_reals(&self.to_plant.0, &mut self.buf[..m], t)?;
+        self.plant.set_reals(&self.to_plant.1, &self.buf[..m], t)
+    }
+
+    /// doStep the plant, then the controller, from t to t + h.
+    pub fn advance(&mut self, t: f64, h: f64) -> Result<(), String> {
+        self.plant.do_step(t, h)?;
+        self.controller.do_step(t, h)
+    }
+
+    /// Terminate both FMUs (they are freed when the loop is dropped).
+    pub fn terminate(&mut self) {
         self.plant.terminate();
         self.controller.terminate();
-        Ok(result.err())
     }
 }

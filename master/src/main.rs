@@ -141,7 +141,8 @@ impl FmuArgs {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Simulate the plant FMU alone under the built-in band-limited random excitation (0-20 Hz)
+    /// Simulate the plant FMU alone under a ground motion (default: the built-in band-limited
+    /// random excitation, 0-20 Hz) at a constant voltage
     Plant(PlantArgs),
     /// Run the cases (a)-(j) of the study on one ground motion: table, CSV, JSON, trajectories
     Study(StudyArgs),
@@ -163,6 +164,7 @@ enum Command {
 
 #[derive(Args)]
 struct PlantArgs {
+    /// Plant FMU
     #[arg(long, default_value = "target/fmu/IsolatedStructure.fmu")]
     fmu: PathBuf,
     #[command(flatten)]
