@@ -171,3 +171,90 @@ fn an_fmu_error_mid_run_stops_with_the_fmus_message_and_keeps_the_rows_before_it
         "header + the rows up to t = 1 s"
     );
 }
+
+#[test]
+fn the_number_of_stories_comes_from_the_fmus_and_a_wrong_one_is_refused() {
+    let d = tmp("stories");
+    let out = d.join("run10.csv");
+    let ten = project_data::packed_fmu("IsolatedStructure10");
+    let ten_ctrl = project_data::packed_fmu("MRDamperController10");
+    let (code, _, err) = cosim(&[
+        "run",
+        "--duration",
+        "0.2",
+        "--plant",
+        ten.to_str().unwrap(),
+        "--controller",
+        ten_ctrl.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let header = std::fs::read_to_string(&out).unwrap();
+    let header = header.lines().next().unwrap();
+    assert!(
+        header.contains("plant.x[10]") && !header.contains("plant.x[11]"),
+        "the default record covers the ten floors: {header}"
+    );
+    let (code, _, err) = cosim(&[
+        "run",
+        "--duration",
+        "0.2",
+        "--plant",
+        ten.to_str().unwrap(),
+        "--controller",
+        ten_ctrl.to_str().unwrap(),
+        "--stories",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("--stories 4") && err.contains("10 stories"),
+        "{err}"
+    );
+    let (code, _, err) = cosim(&[
+        "study",
+        "--plant",
+        ten.to_str().unwrap(),
+        "--cases",
+        "b",
+        "--duration",
+        "0.2",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("10 stories") && err.contains("MRDamperController.fmu 4"),
+        "a plant and a controller of different N are refused: {err}"
+    );
+}
+
+#[test]
+fn the_plant_alone_is_loaded_like_every_fmu() {
+    let d = tmp("plant");
+    let not_fmu = d.join("plant.fmu");
+    std::fs::write(&not_fmu, "not a zip archive").unwrap();
+    let out = d.join("plant.csv");
+    let (code, _, err) = cosim(&[
+        "plant",
+        "--fmu",
+        not_fmu.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 1);
+    assert!(
+        err.contains("not a readable zip archive"),
+        "the archive pre-check runs: {err}"
+    );
+    let (code, out_text, err) =
+        cosim(&["plant", "--duration", "0.5", "--out", out.to_str().unwrap()]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out_text.contains("plant: 501 rows"), "{out_text}");
+    let csv = std::fs::read_to_string(&out).unwrap();
+    assert!(csv.starts_with("time,ag,v,x[1],"), "{}", &csv[..80]);
+    assert_eq!(csv.lines().count(), 1 + 501);
+}
