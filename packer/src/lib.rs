@@ -7,13 +7,7 @@ use semiactive::structure::StructureFile;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// The repository root (this crate lives one level below it).
-pub fn repo_root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .expect("packer/ has a parent")
-        .to_path_buf()
-}
+pub use project_data::repo_root;
 
 /// One FMU to pack.
 pub struct FmuSpec {

@@ -1,7 +1,7 @@
 //! `pack`: build the FMU libraries and write the .fmu archives (default: target/fmu/).
 
 use clap::Parser;
-use packer::{build_libraries, repo_root, shipped_fmus, CONTROLLER, PLANT};
+use packer::{build_libraries, shipped_fmus, CONTROLLER, PLANT};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -34,9 +34,7 @@ fn main() -> ExitCode {
 }
 
 fn run(args: Args) -> Result<(), String> {
-    let out = args
-        .out
-        .unwrap_or_else(|| repo_root().join("target").join("fmu"));
+    let out = args.out.unwrap_or_else(project_data::fmu_dir);
     let mut specs = shipped_fmus();
     for file in &args.structure {
         let text = std::fs::read_to_string(file)
