@@ -166,8 +166,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
         all
     };
     run(0, 300);
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(c.c, &mut s) }, fmi2OK);
+    let mut s = c.get_fmu_state();
     let first = run(300, 800);
     assert_eq!(unsafe { fmi2SetFMUstate(c.c, s) }, fmi2OK);
     let before = fmi2_export::testing::allocations();
@@ -189,18 +188,9 @@ fn a_restored_state_repeats_the_run_bit_for_bit_and_steps_do_not_allocate() {
 fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
     let c = Ctrl::instantiate("serial");
     assert_eq!(c.try_init(), fmi2OK);
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(c.c, &mut s) }, fmi2OK);
-    let mut size = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(c.c, s, &mut size) },
-        fmi2OK
-    );
-    let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(c.c, s, bytes.as_mut_ptr(), size) },
-        fmi2OK
-    );
+    let mut s = c.get_fmu_state();
+    let bytes = c.serialize(s);
+    let size = bytes.len();
     let deser = |b: &[fmi2Byte]| {
         let mut out: fmi2FMUstate = null_mut();
         let st = unsafe { fmi2DeSerializeFMUstate(c.c, b.as_ptr(), b.len(), &mut out) };
@@ -215,8 +205,7 @@ fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
     }
     let mut bad = bytes.clone();
     bad[size - 20] ^= 0x10;
-    assert_eq!(deser(&bad), fmi2Error);
-    assert!(c.last_error().contains("checksum"), "{}", c.last_error());
+    c.assert_refused(deser(&bad), "checksum");
     // Another FMU's state (the plant's identifier) is refused by name.
     let foreign = fmi2_export::state::Snapshot {
         tag: fmi2_export::state::SNAPSHOT_TAG,
@@ -231,12 +220,6 @@ fn truncated_corrupted_or_foreign_serialized_states_are_refused() {
         "{00000000-0000-0000-0000-000000000000}",
     );
     let foreign: Vec<fmi2Byte> = foreign.into_iter().map(|b| b as fmi2Byte).collect();
-    assert_eq!(deser(&foreign), fmi2Error);
-    assert!(
-        c.last_error()
-            .contains("belongs to FMU \"IsolatedStructure\""),
-        "{}",
-        c.last_error()
-    );
+    c.assert_refused(deser(&foreign), "belongs to FMU \"IsolatedStructure\"");
     unsafe { fmi2FreeFMUstate(c.c, &mut s) };
 }

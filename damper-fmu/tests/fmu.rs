@@ -66,27 +66,13 @@ fn entry_points_have_the_official_signatures() {
 #[test]
 fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
     let p = Fmu::instantiate("bad-params-set");
-    assert_eq!(p.set_int("damperModel", 0), fmi2Error);
-    assert!(
-        p.last_error()
-            .contains("\"damperModel\" = 0 is outside its allowed range [1, 2]"),
-        "{}",
-        p.last_error()
+    p.assert_refused(
+        p.set_int("damperModel", 0),
+        "\"damperModel\" = 0 is outside its allowed range [1, 2]",
     );
-    assert_eq!(p.set("vMax", -1.0), fmi2Error);
-    assert!(
-        p.last_error().contains("\"vMax\" = -1"),
-        "{}",
-        p.last_error()
-    );
-    assert_eq!(p.set("bw_n", 11.0), fmi2Error);
-    assert!(
-        p.last_error().contains("\"bw_n\" = 11"),
-        "{}",
-        p.last_error()
-    );
-    assert_eq!(p.set("sigma1", f64::NAN), fmi2Error);
-    assert!(p.last_error().contains("not a finite number"));
+    p.assert_refused(p.set("vMax", -1.0), "\"vMax\" = -1");
+    p.assert_refused(p.set("bw_n", 11.0), "\"bw_n\" = 11");
+    p.assert_refused(p.set("sigma1", f64::NAN), "not a finite number");
     // Refused at initialization: allowed by min = 0 but the model needs > 0.
     for (model, name, needle) in [
         (
@@ -114,8 +100,7 @@ fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
         assert_eq!(p.set_int("damperModel", model), fmi2OK);
         assert_eq!(p.set(name, 0.0), fmi2OK);
         assert_eq!(p.enter_init(), fmi2OK);
-        assert_eq!(p.exit_init(), fmi2Error);
-        assert!(p.last_error().contains(needle), "{}", p.last_error());
+        p.assert_refused(p.exit_init(), needle);
         // The mistake can be corrected in initialization mode.
         assert_eq!(p.set(name, 1.0), fmi2OK);
         assert_eq!(p.exit_init(), fmi2OK, "{}", p.last_error());
@@ -128,12 +113,7 @@ fn nan_and_infinite_inputs_are_refused_and_outputs_stay_finite() {
     run(&p, 0, 100);
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         for input in ["x", "xd", "v"] {
-            assert_eq!(p.set(input, bad), fmi2Error);
-            assert!(
-                p.last_error().contains("not a finite number"),
-                "{}",
-                p.last_error()
-            );
+            p.assert_refused(p.set(input, bad), "not a finite number");
         }
     }
     assert!(run(&p, 100, 10).iter().flatten().all(|v| v.is_finite()));
@@ -240,8 +220,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
     for model in [1, 2] {
         let p = ready(&format!("restore-{model}"), model);
         run(&p, 0, 500);
-        let mut s: fmi2FMUstate = null_mut();
-        assert_eq!(unsafe { fmi2GetFMUstate(p.c, &mut s) }, fmi2OK);
+        let mut s = p.get_fmu_state();
         let first = run(&p, 500, 700);
         assert_eq!(unsafe { fmi2SetFMUstate(p.c, s) }, fmi2OK);
         let again = run(&p, 500, 700);
@@ -254,16 +233,8 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
         assert!(same(&first, &again), "damperModel {model}");
 
         // Serialized, then loaded into a fresh instance that was never initialized.
-        let mut size = 0;
-        assert_eq!(
-            unsafe { fmi2SerializedFMUstateSize(p.c, s, &mut size) },
-            fmi2OK
-        );
-        let mut bytes = vec![0 as fmi2Byte; size];
-        assert_eq!(
-            unsafe { fmi2SerializeFMUstate(p.c, s, bytes.as_mut_ptr(), size) },
-            fmi2OK
-        );
+        let bytes = p.serialize(s);
+        let size = bytes.len();
         let q = Fmu::instantiate(&format!("restore-fresh-{model}"));
         let mut s2: fmi2FMUstate = null_mut();
         assert_eq!(

@@ -241,9 +241,50 @@ impl<M: Model> TestInstance<M> {
         unsafe { ffi::do_step::<M>(self.c, t, h, 1) }
     }
 
+    /// fmi2GetFMUstate into a new FMU state (asserted OK); free it with the crate's
+    /// fmi2FreeFMUstate.
+    pub fn get_fmu_state(&self) -> fmi2FMUstate {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            unsafe { ffi::get_fmu_state::<M>(self.c, &mut state) },
+            fmi2OK,
+            "{:?}",
+            last_error(&self.name)
+        );
+        state
+    }
+
+    /// `state` serialized: fmi2SerializedFMUstateSize, then fmi2SerializeFMUstate (both asserted
+    /// OK).
+    pub fn serialize(&self, state: fmi2FMUstate) -> Vec<fmi2Byte> {
+        let mut size = 0;
+        assert_eq!(
+            unsafe { ffi::serialized_fmu_state_size::<M>(self.c, state, &mut size) },
+            fmi2OK
+        );
+        let mut bytes = vec![0 as fmi2Byte; size];
+        assert_eq!(
+            unsafe { ffi::serialize_fmu_state::<M>(self.c, state, bytes.as_mut_ptr(), size) },
+            fmi2OK
+        );
+        bytes
+    }
+
     /// The instance's last error message ("" if none).
     pub fn last_error(&self) -> String {
         last_error(&self.name).unwrap_or_default()
+    }
+
+    /// Assert that a call on this instance returned fmi2Error with an error message that
+    /// contains `needle` (what was wrong, in the FMU's words).
+    #[track_caller]
+    pub fn assert_refused(&self, status: fmi2Status, needle: &str) {
+        assert_eq!(
+            status, fmi2Error,
+            "accepted; expected an error with {needle:?}"
+        );
+        let error = self.last_error();
+        assert!(error.contains(needle), "{error}");
     }
 }
 

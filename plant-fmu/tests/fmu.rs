@@ -17,28 +17,16 @@ fn entry_points_have_the_official_signatures() {
 fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
     // Refused when set: outside the declared min/max.
     let p = Plant::instantiate("bad-params-set");
-    assert_eq!(p.set("c[1]", -0.1), fmi2Error);
-    assert!(
-        p.last_error()
-            .contains("parameter \"c[1]\" = -0.1 is outside its allowed range [0, inf]"),
-        "{}",
-        p.last_error()
+    p.assert_refused(
+        p.set("c[1]", -0.1),
+        "parameter \"c[1]\" = -0.1 is outside its allowed range [0, inf]",
     );
-    assert_eq!(p.set("vMax", -1.0), fmi2Error);
-    assert!(
-        p.last_error().contains("\"vMax\" = -1"),
-        "{}",
-        p.last_error()
+    p.assert_refused(p.set("vMax", -1.0), "\"vMax\" = -1");
+    p.assert_refused(
+        p.set_int("damperModel", 7),
+        "\"damperModel\" = 7 is outside its allowed range [0, 2]",
     );
-    assert_eq!(p.set_int("damperModel", 7), fmi2Error);
-    assert!(
-        p.last_error()
-            .contains("\"damperModel\" = 7 is outside its allowed range [0, 2]"),
-        "{}",
-        p.last_error()
-    );
-    assert_eq!(p.set("m[2]", f64::NAN), fmi2Error);
-    assert!(p.last_error().contains("not a finite number"));
+    p.assert_refused(p.set("m[2]", f64::NAN), "not a finite number");
     // Refused at initialization: allowed by min = 0 but the model needs > 0.
     for (name, value, needle) in [
         (
@@ -60,8 +48,7 @@ fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
         let p = Plant::instantiate(&format!("bad-init-{name}"));
         assert_eq!(p.set(name, value), fmi2OK);
         assert_eq!(p.enter_init(), fmi2OK);
-        assert_eq!(p.exit_init(), fmi2Error);
-        assert!(p.last_error().contains(needle), "{}", p.last_error());
+        p.assert_refused(p.exit_init(), needle);
         // The mistake can be corrected in initialization mode.
         assert_eq!(p.set(name, 1.0), fmi2OK);
         assert_eq!(p.exit_init(), fmi2OK, "{}", p.last_error());
@@ -94,12 +81,7 @@ fn nan_and_infinite_inputs_are_refused_and_outputs_stay_finite() {
     run(&p, 0, 100);
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         for input in ["ag", "v", "f_act"] {
-            assert_eq!(p.set(input, bad), fmi2Error);
-            assert!(
-                p.last_error().contains("not a finite number"),
-                "{}",
-                p.last_error()
-            );
+            p.assert_refused(p.set(input, bad), "not a finite number");
         }
     }
     let after = run(&p, 100, 10);
@@ -111,8 +93,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
     let p = Plant::instantiate("restore");
     p.init();
     run(&p, 0, 500);
-    let mut s: fmi2FMUstate = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(p.c, &mut s) }, fmi2OK);
+    let mut s = p.get_fmu_state();
     let first = run(&p, 500, 700);
     assert_eq!(unsafe { fmi2SetFMUstate(p.c, s) }, fmi2OK);
     let again = run(&p, 500, 700);
@@ -123,16 +104,8 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
         .all(|(a, b)| a.to_bits() == b.to_bits()));
 
     // Serialized, then loaded into a fresh instance that was never initialized.
-    let mut size = 0;
-    assert_eq!(
-        unsafe { fmi2SerializedFMUstateSize(p.c, s, &mut size) },
-        fmi2OK
-    );
-    let mut bytes = vec![0 as fmi2Byte; size];
-    assert_eq!(
-        unsafe { fmi2SerializeFMUstate(p.c, s, bytes.as_mut_ptr(), size) },
-        fmi2OK
-    );
+    let bytes = p.serialize(s);
+    let size = bytes.len();
     let q = Plant::instantiate("restore-fresh");
     let mut s2: fmi2FMUstate = null_mut();
     assert_eq!(
@@ -177,11 +150,10 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
     let t = Plant::try_instantiate("restore-ten", Some(&dir), &guid_for(&ten))
         .expect("ten-story instance");
     let mut s3: fmi2FMUstate = null_mut();
-    assert_eq!(
+    t.assert_refused(
         unsafe { fmi2DeSerializeFMUstate(t.c, bytes.as_ptr(), size, &mut s3) },
-        fmi2Error
+        "GUID",
     );
-    assert!(t.last_error().contains("GUID"), "{}", t.last_error());
     unsafe {
         fmi2FreeFMUstate(p.c, &mut s);
         fmi2FreeFMUstate(q.c, &mut s2);
