@@ -69,9 +69,7 @@ fn layout(
     (glyphs, x, f.ascent() - f.descent(), f.ascent())
 }
 
-fn text_font<S: BackendTextStyle>(
-    style: &S,
-) -> Result<&'static FontRef<'static>, String> {
+fn text_font<S: BackendTextStyle>(style: &S) -> Result<&'static FontRef<'static>, String> {
     let fonts = fonts()?;
     Ok(match style.style() {
         plotters_backend::FontStyle::Bold => &fonts.bold,

@@ -9,9 +9,8 @@ pub(super) fn fig12(
     d: &CaseRef,
     b: &CaseRef,
 ) -> DrawResult {
-    let root = Canvas::new(path, SIZE).into_drawing_area();
-    let body = frame(
-        &root,
+    let (root, body) = figure(
+        path,
         "Fig. 12  Absolute floor accelerations: proposed control (d) vs no damper (b)",
         motion_name,
     )?;
@@ -49,14 +48,8 @@ pub(super) fn fig12(
         );
         let mut c = chart(panel, &caption, t, sym_range(&[&ad, &ab], 0.1))?;
         mesh(&mut c, "time [s]", &format!("a{floor} (absolute) [m/s²]"))?;
-        c.draw_series(LineSeries::new(
-            td.iter().copied().zip(ad.iter().copied()),
-            dc.stroke_width(1),
-        ))?;
-        c.draw_series(LineSeries::new(
-            tb.iter().copied().zip(ab.iter().copied()),
-            bc.stroke_width(1),
-        ))?;
+        line(&mut c, &td, &ad, dc, 1)?;
+        line(&mut c, &tb, &ab, bc, 1)?;
     }
     root.present()?;
     Ok(())

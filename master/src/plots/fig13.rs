@@ -4,9 +4,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Fig. 13: RMS absolute acceleration of every floor, grouped bars per floor, one per case.
 pub(super) fn fig13(path: &Path, motion_name: &str, n: usize, cases: &[CaseRef]) -> DrawResult {
-    let root = Canvas::new(path, SIZE).into_drawing_area();
-    let body = frame(
-        &root,
+    let (root, body) = figure(
+        path,
         "Fig. 13  RMS absolute acceleration per floor",
         motion_name,
     )?;
@@ -26,7 +25,6 @@ pub(super) fn fig13(path: &Path, motion_name: &str, n: usize, cases: &[CaseRef])
         0.5..n as f64 + 0.5,
         0.0..ymax,
     )?;
-    let yf = tick_formatter(&(0.0..ymax));
     let xf = move |v: &f64| {
         let r = v.round();
         if (v - r).abs() < 1e-6 && r >= 1.0 && r <= n as f64 {
@@ -35,20 +33,14 @@ pub(super) fn fig13(path: &Path, motion_name: &str, n: usize, cases: &[CaseRef])
             String::new()
         }
     };
-    c.configure_mesh()
-        .disable_x_mesh()
-        .x_labels(n + 1)
-        .y_labels(10)
-        .max_light_lines(1)
-        .x_desc("floor")
-        .y_desc("RMS absolute acceleration [m/s²]")
-        .axis_desc_style(font(DESC_PX))
-        .label_style(font(LABEL_PX))
-        .x_label_formatter(&xf)
-        .y_label_formatter(&yf)
-        .light_line_style(RGBColor(240, 240, 240))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .draw()?;
+    mesh_with(
+        &mut c,
+        n + 1,
+        &xf,
+        false,
+        "floor",
+        "RMS absolute acceleration [m/s²]",
+    )?;
     let group = 0.84;
     let w = group / cases.len() as f64;
     let bar_colors = |case: Case| {

@@ -3,15 +3,9 @@ use super::*;
 
 /// Fig. 5: damper hysteresis, force against displacement and against velocity.
 pub(super) fn fig5(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
-    let root = Canvas::new(path, SIZE).into_drawing_area();
-    let t0 = cases[0].col("time")?;
-    let (i0, i1) = strongest_window(&t0, &cases[0].col("ag")?, WINDOW);
-    let title = format!(
-        "Fig. 5  MR damper hysteresis, t = {:.1}-{:.1} s",
-        t0[i0],
-        t0[i1 - 1]
-    );
-    let body = frame(&root, &title, motion_name)?;
+    let (i0, i1, when) = force_window(cases)?;
+    let title = format!("Fig. 5  MR damper hysteresis, {when}");
+    let (root, body) = figure(path, &title, motion_name)?;
     // (d) last, and thinner when (c) is there, so that it stays visible over an identical (c).
     let thin_d = if cases.iter().any(|c| c.case == Case::C) {
         1
@@ -70,10 +64,7 @@ pub(super) fn fig5(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawRes
         for (cr, x, v, f) in &data {
             let horiz = if k == 0 { x } else { v };
             let (color, width) = style(cr.case);
-            c.draw_series(LineSeries::new(
-                horiz.iter().copied().zip(f.iter().copied()),
-                color.stroke_width(width),
-            ))?;
+            line(&mut c, horiz, f, color, width)?;
         }
     }
     root.present()?;

@@ -4,9 +4,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// Fig. 8: desired force against isolation-layer velocity, dissipative quadrants shaded.
 pub(super) fn fig8(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
-    let root = Canvas::new(path, SIZE).into_drawing_area();
-    let body = frame(
-        &root,
+    let (root, body) = figure(
+        path,
         "Fig. 8  Desired force f_d against isolation-layer velocity",
         motion_name,
     )?;

@@ -3,15 +3,9 @@ use super::*;
 
 /// Fig. 9: desired force f_d and applied force against time, one panel per case.
 pub(super) fn fig9(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawResult {
-    let root = Canvas::new(path, SIZE).into_drawing_area();
-    let t0 = cases[0].col("time")?;
-    let (i0, i1) = strongest_window(&t0, &cases[0].col("ag")?, WINDOW);
-    let title = format!(
-        "Fig. 9  Tracking of the desired force f_d, t = {:.1}-{:.1} s",
-        t0[i0],
-        t0[i1 - 1]
-    );
-    let body = frame(&root, &title, motion_name)?;
+    let (i0, i1, when) = force_window(cases)?;
+    let title = format!("Fig. 9  Tracking of the desired force f_d, {when}");
+    let (root, body) = figure(path, &title, motion_name)?;
     let fc = RGBColor(25, 75, 200).to_rgba();
     let dc = RGBColor(215, 35, 35).to_rgba();
     let body = with_legend(
@@ -38,14 +32,8 @@ pub(super) fn fig9(path: &Path, motion_name: &str, cases: &[CaseRef]) -> DrawRes
         );
         let mut c = chart(panel, &caption, span(t), sym_range(&[fd, f], 0.1))?;
         mesh(&mut c, "time [s]", "force [N]")?;
-        c.draw_series(LineSeries::new(
-            t.iter().copied().zip(f.iter().copied()),
-            fc.stroke_width(2),
-        ))?;
-        c.draw_series(LineSeries::new(
-            t.iter().copied().zip(fd.iter().copied()),
-            dc.stroke_width(2),
-        ))?;
+        line(&mut c, t, f, fc, 2)?;
+        line(&mut c, t, fd, dc, 2)?;
     }
     root.present()?;
     Ok(())

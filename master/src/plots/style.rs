@@ -39,7 +39,19 @@ pub(super) fn bold(px: u32) -> TextStyle<'static> {
 }
 
 /// Fill the figure white, draw the title and the motion name, return the area below.
-pub(super) fn frame<'a>(root: &Area<'a>, title: &str, motion_name: &str) -> DrawResult<Area<'a>> {
+/// A figure at [`SIZE`] with its title and the motion's name above: (the whole canvas, to
+/// present when drawn; the area under the title).
+pub(super) fn figure<'a>(
+    path: &'a Path,
+    title: &str,
+    motion_name: &str,
+) -> DrawResult<(Area<'a>, Area<'a>)> {
+    let root = Canvas::new(path, SIZE).into_drawing_area();
+    let body = frame(&root, title, motion_name)?;
+    Ok((root, body))
+}
+
+fn frame<'a>(root: &Area<'a>, title: &str, motion_name: &str) -> DrawResult<Area<'a>> {
     root.fill(&WHITE)?;
     let (w, _) = root.dim_in_pixel();
     let (head, body) = root.split_vertically(70);
@@ -161,6 +173,29 @@ pub(super) fn thin<T: Copy>(v: &[T], max: usize) -> impl Iterator<Item = T> + '_
     v.iter().step_by(stride).copied()
 }
 
+/// The [`WINDOW`] of the strongest ground motion in the record of `cases[0]`: its first and
+/// end row and "t = a-b s" for the title.
+pub(super) fn force_window(cases: &[CaseRef]) -> DrawResult<(usize, usize, String)> {
+    let t0 = cases[0].col("time")?;
+    let (i0, i1) = strongest_window(&t0, &cases[0].col("ag")?, WINDOW);
+    Ok((i0, i1, format!("t = {:.1}-{:.1} s", t0[i0], t0[i1 - 1])))
+}
+
+/// One line of `y` against `x`.
+pub(super) fn line(
+    c: &mut Chart,
+    x: &[f64],
+    y: &[f64],
+    color: RGBAColor,
+    width: u32,
+) -> DrawResult {
+    c.draw_series(LineSeries::new(
+        x.iter().copied().zip(y.iter().copied()),
+        color.stroke_width(width),
+    ))?;
+    Ok(())
+}
+
 pub(super) fn chart<'a, 'b>(
     area: &'a Area<'b>,
     caption: &str,
@@ -178,19 +213,33 @@ pub(super) fn chart<'a, 'b>(
 
 pub(super) fn mesh(chart: &mut Chart, x_desc: &str, y_desc: &str) -> DrawResult {
     let xf = tick_formatter(&chart.x_range());
-    let yf = tick_formatter(&chart.y_range());
     // At most one x label per 75 px, so that long labels never touch.
     let width = chart.plotting_area().dim_in_pixel().0 as usize;
-    chart
-        .configure_mesh()
-        .x_labels((width / 75).clamp(3, 14))
+    mesh_with(chart, (width / 75).clamp(3, 14), &xf, true, x_desc, y_desc)
+}
+
+/// The mesh with `x_labels` x labels written by `xf`, and vertical grid lines if `x_grid`.
+pub(super) fn mesh_with(
+    chart: &mut Chart,
+    x_labels: usize,
+    xf: &dyn Fn(&f64) -> String,
+    x_grid: bool,
+    x_desc: &str,
+    y_desc: &str,
+) -> DrawResult {
+    let yf = tick_formatter(&chart.y_range());
+    let mut m = chart.configure_mesh();
+    if !x_grid {
+        m.disable_x_mesh();
+    }
+    m.x_labels(x_labels)
         .y_labels(10)
         .max_light_lines(1)
         .x_desc(x_desc)
         .y_desc(y_desc)
         .axis_desc_style(font(DESC_PX))
         .label_style(font(LABEL_PX))
-        .x_label_formatter(&xf)
+        .x_label_formatter(xf)
         .y_label_formatter(&yf)
         .light_line_style(RGBColor(240, 240, 240))
         .bold_line_style(RGBColor(215, 215, 215))
