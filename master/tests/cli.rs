@@ -178,17 +178,16 @@ fn the_number_of_stories_comes_from_the_fmus_and_a_wrong_one_is_refused() {
     let out = d.join("run10.csv");
     let ten = project_data::packed_fmu("IsolatedStructure10");
     let ten_ctrl = project_data::packed_fmu("MRDamperController10");
-    let (code, _, err) = cosim(&[
-        "run",
-        "--duration",
-        "0.2",
-        "--plant",
+    let (ten, ten_ctrl, out_s) = (
         ten.to_str().unwrap(),
-        "--controller",
         ten_ctrl.to_str().unwrap(),
-        "--out",
         out.to_str().unwrap(),
-    ]);
+    );
+    let run = |extra: &[&str]| {
+        let args = ["run", "--duration", "0.2", "--plant", ten, "--out", out_s];
+        cosim(&[&args[..], extra].concat())
+    };
+    let (code, _, err) = run(&["--controller", ten_ctrl]);
     assert_eq!(code, 0, "{err}");
     let header = std::fs::read_to_string(&out).unwrap();
     let header = header.lines().next().unwrap();
@@ -196,35 +195,13 @@ fn the_number_of_stories_comes_from_the_fmus_and_a_wrong_one_is_refused() {
         header.contains("plant.x[10]") && !header.contains("plant.x[11]"),
         "the default record covers the ten floors: {header}"
     );
-    let (code, _, err) = cosim(&[
-        "run",
-        "--duration",
-        "0.2",
-        "--plant",
-        ten.to_str().unwrap(),
-        "--controller",
-        ten_ctrl.to_str().unwrap(),
-        "--stories",
-        "4",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (code, _, err) = run(&["--controller", ten_ctrl, "--stories", "4"]);
     assert_eq!(code, 1);
     assert!(
         err.contains("--stories 4") && err.contains("10 stories"),
         "{err}"
     );
-    let (code, _, err) = cosim(&[
-        "study",
-        "--plant",
-        ten.to_str().unwrap(),
-        "--cases",
-        "b",
-        "--duration",
-        "0.2",
-        "--out",
-        d.to_str().unwrap(),
-    ]);
+    let (code, _, err) = run(&[]);
     assert_eq!(code, 1);
     assert!(
         err.contains("10 stories") && err.contains("MRDamperController.fmu 4"),
