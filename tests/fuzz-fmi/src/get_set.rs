@@ -26,53 +26,13 @@ impl Seq<'_> {
         // SAFETY: arrays of length n or null (with the null fault recorded).
         let got = unsafe {
             match ty {
-                Ty::Real => (api.get_real)(
-                    c,
-                    vp,
-                    n,
-                    if null_val {
-                        null_mut()
-                    } else {
-                        reals.as_mut_ptr()
-                    },
-                ),
-                Ty::Integer => (api.get_integer)(
-                    c,
-                    vp,
-                    n,
-                    if null_val {
-                        null_mut()
-                    } else {
-                        ints.as_mut_ptr()
-                    },
-                ),
-                Ty::Boolean => (api.get_boolean)(
-                    c,
-                    vp,
-                    n,
-                    if null_val {
-                        null_mut()
-                    } else {
-                        ints.as_mut_ptr()
-                    },
-                ),
-                _ => (api.get_string)(
-                    c,
-                    vp,
-                    n,
-                    if null_val {
-                        null_mut()
-                    } else {
-                        strs.as_mut_ptr()
-                    },
-                ),
+                Ty::Real => (api.get_real)(c, vp, n, or_null(null_val, reals.as_mut_ptr())),
+                Ty::Integer => (api.get_integer)(c, vp, n, or_null(null_val, ints.as_mut_ptr())),
+                Ty::Boolean => (api.get_boolean)(c, vp, n, or_null(null_val, ints.as_mut_ptr())),
+                _ => (api.get_string)(c, vp, n, or_null(null_val, strs.as_mut_ptr())),
             }
         };
-        let expect = if why.illegal() {
-            Expect::Error
-        } else {
-            Expect::Ok
-        };
+        let expect = why.expect();
         self.check(
             Some(i),
             &format!("fmi2Get{ty:?}({vrs:?}, null_vr={null_vr}, null_value={null_val})"),
@@ -161,11 +121,7 @@ impl Seq<'_> {
                 _ => (api.set_string)(c, vp, n, if null_val { null() } else { sptrs.as_ptr() }),
             }
         };
-        let expect = if why.illegal() {
-            Expect::Error
-        } else {
-            Expect::Ok
-        };
+        let expect = why.expect();
         self.check(
             Some(i),
             &format!("fmi2Set{ty:?}({vrs:?}, {vals:?}, null_vr={null_vr}, null_value={null_val})"),

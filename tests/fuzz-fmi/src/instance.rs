@@ -276,11 +276,7 @@ impl Seq<'_> {
                 if null_array { null() } else { ptrs.as_ptr() },
             )
         };
-        let expect = if why.illegal() {
-            Expect::Error
-        } else {
-            Expect::Ok
-        };
+        let expect = why.expect();
         self.check(
             Some(i),
             &format!("fmi2SetDebugLogging({on}, {names:?})"),

@@ -245,6 +245,23 @@ impl Why {
     fn illegal(&self) -> bool {
         self.0.is_some()
     }
+    /// What the standard requires of a call with this fault, or of a legal one.
+    fn expect(&self) -> Expect {
+        if self.illegal() {
+            Expect::Error
+        } else {
+            Expect::Ok
+        }
+    }
+}
+
+/// `p`, or a null pointer for a call that passes one on purpose (a null-pointer fault).
+fn or_null<T>(null: bool, p: *mut T) -> *mut T {
+    if null {
+        null_mut()
+    } else {
+        p
+    }
 }
 
 /// FMI 2.0 rules for fmi2Set* on `var` in state `st` (Table of section 2.2.7 and 4.2.4).

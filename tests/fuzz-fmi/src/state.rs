@@ -49,11 +49,7 @@ impl Seq<'_> {
         // SAFETY: plain values.
         let got =
             unsafe { (api.setup_experiment)(c, tol_def as i32, tol, start, stop_def as i32, stop) };
-        let expect = if why.illegal() {
-            Expect::Error
-        } else {
-            Expect::Ok
-        };
+        let expect = why.expect();
         self.check(
             Some(i),
             &format!("fmi2SetupExperiment({tol_def}, {tol}, {start}, {stop_def}, {stop})"),
@@ -133,24 +129,21 @@ impl Seq<'_> {
         // SAFETY: value points to a local of the right type, or is null.
         let (got, available) = unsafe {
             match which {
-                0 => (
-                    (api.get_status)(c, kind, if null_val { null_mut() } else { &mut s }),
-                    false,
-                ),
+                0 => ((api.get_status)(c, kind, or_null(null_val, &mut s)), false),
                 1 => (
-                    (api.get_real_status)(c, kind, if null_val { null_mut() } else { &mut r }),
+                    (api.get_real_status)(c, kind, or_null(null_val, &mut r)),
                     kind == fmi2LastSuccessfulTime,
                 ),
                 2 => (
-                    (api.get_integer_status)(c, kind, if null_val { null_mut() } else { &mut n }),
+                    (api.get_integer_status)(c, kind, or_null(null_val, &mut n)),
                     false,
                 ),
                 3 => (
-                    (api.get_boolean_status)(c, kind, if null_val { null_mut() } else { &mut n }),
+                    (api.get_boolean_status)(c, kind, or_null(null_val, &mut n)),
                     kind == fmi2Terminated,
                 ),
                 _ => (
-                    (api.get_string_status)(c, kind, if null_val { null_mut() } else { &mut p }),
+                    (api.get_string_status)(c, kind, or_null(null_val, &mut p)),
                     false,
                 ),
             }
