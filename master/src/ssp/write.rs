@@ -67,6 +67,15 @@ fn real_text(x: f64) -> Result<String, String> {
     Ok(ryu::Buffer::new().format_finite(x).to_string())
 }
 
+/// `list` with the system-level names `COMPONENT.NAME`.
+fn prefixed<'a, S: AsRef<str>>(
+    component: &'a str,
+    list: &'a [(S, Value)],
+) -> impl Iterator<Item = (String, Value)> + 'a {
+    list.iter()
+        .map(move |(n, v)| (format!("{component}.{}", n.as_ref()), *v))
+}
+
 /// Keep the last value of each name, at the position of its first appearance.
 fn dedup(list: Vec<(String, Value)>) -> Vec<(String, Value)> {
     let mut out: Vec<(String, Value)> = Vec::new();
@@ -298,29 +307,11 @@ pub fn write_ssp(out: &Path, opts: &WriteOptions) -> Result<Written, String> {
     }
     for case in ALL_CASES {
         let setup = case.setup(v_max);
-        let mut ps: Vec<(String, Value)> = Vec::new();
-        ps.extend(
-            opts.plant_parameters
-                .iter()
-                .map(|(n, v)| (format!("{PLANT}.{n}"), *v)),
-        );
-        ps.extend(
-            setup
-                .plant
-                .iter()
-                .map(|(n, v)| (format!("{PLANT}.{n}"), *v)),
-        );
-        ps.extend(
-            opts.controller_parameters
-                .iter()
-                .map(|(n, v)| (format!("{CONTROLLER}.{n}"), *v)),
-        );
-        ps.extend(
-            setup
-                .controller
-                .iter()
-                .map(|(n, v)| (format!("{CONTROLLER}.{n}"), *v)),
-        );
+        let ps: Vec<(String, Value)> = prefixed(PLANT, &opts.plant_parameters)
+            .chain(prefixed(PLANT, &setup.plant))
+            .chain(prefixed(CONTROLLER, &opts.controller_parameters))
+            .chain(prefixed(CONTROLLER, &setup.controller))
+            .collect();
         let ps = dedup(ps);
         let desc = format!(
             "case ({}): {}; run with {}",
