@@ -6,7 +6,6 @@ use fmi2_export::types::*;
 use mr_damper::*;
 use semiactive::damper::fit::{simulate, DamperRecord};
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
-use std::ptr::null_mut;
 
 #[global_allocator]
 static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
@@ -234,21 +233,8 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
 
         // Serialized, then loaded into a fresh instance that was never initialized.
         let bytes = p.serialize(s);
-        let size = bytes.len();
         let q = Fmu::instantiate(&format!("restore-fresh-{model}"));
-        let mut s2: fmi2FMUstate = null_mut();
-        assert_eq!(
-            unsafe { fmi2DeSerializeFMUstate(q.c, bytes.as_ptr(), size, &mut s2) },
-            fmi2OK,
-            "{}",
-            q.last_error()
-        );
-        assert_eq!(
-            unsafe { fmi2SetFMUstate(q.c, s2) },
-            fmi2OK,
-            "{}",
-            q.last_error()
-        );
+        let mut s2 = q.restore(&bytes);
         let third = run(&q, 500, 700);
         assert!(same(&first, &third), "damperModel {model}, fresh instance");
         unsafe {

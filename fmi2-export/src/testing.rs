@@ -270,6 +270,27 @@ impl<M: Model> TestInstance<M> {
         bytes
     }
 
+    /// `bytes` deserialized into a new FMU state that is then set on this instance (both calls
+    /// asserted OK); returns the state, for fmi2FreeFMUstate.
+    pub fn restore(&self, bytes: &[fmi2Byte]) -> fmi2FMUstate {
+        let mut state: fmi2FMUstate = std::ptr::null_mut();
+        assert_eq!(
+            unsafe {
+                ffi::deserialize_fmu_state::<M>(self.c, bytes.as_ptr(), bytes.len(), &mut state)
+            },
+            fmi2OK,
+            "{}",
+            self.last_error()
+        );
+        assert_eq!(
+            unsafe { ffi::set_fmu_state::<M>(self.c, state) },
+            fmi2OK,
+            "{}",
+            self.last_error()
+        );
+        state
+    }
+
     /// The instance's last error message ("" if none).
     pub fn last_error(&self) -> String {
         last_error(&self.name).unwrap_or_default()

@@ -107,19 +107,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
     let bytes = p.serialize(s);
     let size = bytes.len();
     let q = Plant::instantiate("restore-fresh");
-    let mut s2: fmi2FMUstate = null_mut();
-    assert_eq!(
-        unsafe { fmi2DeSerializeFMUstate(q.c, bytes.as_ptr(), size, &mut s2) },
-        fmi2OK,
-        "{}",
-        q.last_error()
-    );
-    assert_eq!(
-        unsafe { fmi2SetFMUstate(q.c, s2) },
-        fmi2OK,
-        "{}",
-        q.last_error()
-    );
+    let mut s2 = q.restore(&bytes);
     let third = run(&q, 500, 700);
     assert!(first
         .iter()
