@@ -1,7 +1,8 @@
 //! Physics and control of semi-active seismic isolation with a magnetorheological (MR) damper,
 //! after Sakai, Terasawa and Sano, "Integration of bilinear H-infinity control and adaptive
 //! inverse control for semi-active vibration isolation of structures" (the paper), with the
-//! corrections of the project's specification (docs/model.md, "SPEC section N" below). Plain Rust: no FFI, usable as a library.
+//! corrections of the project's specification (docs/model.md, "SPEC section N" below).
+//! Plain Rust: no FFI, usable as a library.
 //!
 //! Modules follow the paper's sections:
 //! - [`choice`]: the one table of each selector enum (damper model, force law, voltage law)

@@ -1,7 +1,7 @@
 """Independent NumPy/SciPy reference of the plant FMU `IsolatedStructure` (SPEC section 1).
 
-This module is written from the specification alone (docs/model.md, the SPEC); it shares no code with the Rust FMUs and is the yardstick
-they are checked against.
+This module is written from the specification alone (docs/model.md, the SPEC); it shares no code
+with the Rust FMUs and is the yardstick they are checked against.
 
 Model (SI units). Floors i = 1..N, x_i relative to the ground, floor 1 = isolation layer, damper
 between the ground and floor 1:
