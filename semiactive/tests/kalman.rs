@@ -21,7 +21,7 @@ fn the_dyke_file_rebuilds_the_published_stiffness_and_damping_matrices() {
     for i in 0..3 {
         for j in 0..3 {
             // The paper prints K to 3 digits (13.7 for k2 + k3 = 13.68): half its last digit.
-            assert!((k[(i, j)] - 1e5 * k_paper[i][j]).abs() <= 0.005e5, "K[{i}][{j}]");
+            assert!((k[(i, j)] - 1e5 * k_paper[i][j]).abs() <= 0.05e5, "K[{i}][{j}]");
             assert!((c[(i, j)] - c_paper[i][j]).abs() < 1e-12, "C[{i}][{j}]");
         }
     }
