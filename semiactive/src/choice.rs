@@ -1,4 +1,4 @@
-//! One table per selector enum (damper model, force law, voltage law): its integer values,
+//! One table per selector enum (damper model, force law, voltage law, feedback): its integer values,
 //! names, labels and descriptions, from which `from_index`, the FMU's EnumerationType, the
 //! variable descriptions and the error messages are all built. Nothing decides behaviour from
 //! the text of a message.
@@ -112,6 +112,7 @@ mod tests {
         table_is_one_to_one::<ForceLaw>();
         table_is_one_to_one::<VoltageLaw>();
         table_is_one_to_one::<DamperModel>();
+        table_is_one_to_one::<crate::kalman::Feedback>();
     }
 
     #[test]

@@ -27,7 +27,8 @@ pub fn state_matrix(building: &ShearBuilding) -> DMatrix<f64> {
     a_p
 }
 
-/// Errors of the designs: invalid parameters, unstable design model, gamma too small, numerics.
+/// Errors of the designs: invalid parameters, unstable design model, gamma too small, an
+/// unobservable estimator model, numerics.
 #[derive(Clone, Debug, PartialEq)]
 pub enum DesignError {
     /// A weight or parameter outside its range (names the parameter, value and range).
@@ -40,6 +41,8 @@ pub enum DesignError {
     },
     /// The requested gamma does not exceed gamma_min: no stabilizing P exists.
     GammaTooSmall { gamma: f64, gamma_min: f64 },
+    /// The estimator's sensors do not see every state of the design model (names the reason).
+    Unobservable(String),
     /// An iterative solver failed.
     NoConvergence {
         what: &'static str,
@@ -68,6 +71,12 @@ impl fmt::Display for DesignError {
                  C_eps (sI - A)^-1 b1): no stabilizing Riccati solution exists; use gamma = 0 \
                  (automatic: gammaFactor * gamma_min) or a larger gamma"
             ),
+            DesignError::Unobservable(why) => {
+                write!(
+                    f,
+                    "the Kalman estimator cannot observe the design model: {why}"
+                )
+            }
             DesignError::NoConvergence {
                 what,
                 iterations,

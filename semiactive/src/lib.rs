@@ -15,6 +15,7 @@
 //! - [`hinf`]: generalized plant, gamma_min, Riccati solution and the bilinear H-infinity force
 //!   law (section IV.A)
 //! - [`lqr`]: the LQR force law the paper compares with
+//! - [`kalman`]: the steady-state Kalman estimator for output feedback (SPEC section 7)
 //! - [`linalg`]: the dense numerics of the designs (eigenvalues, H-infinity norm, sign function,
 //!   Lyapunov and Riccati solvers), one algorithm per file
 //! - [`identification`]: adaptive identification of the LuGre damper with observer (III.B)
@@ -29,6 +30,7 @@ pub mod excitation;
 pub mod hinf;
 pub mod identification;
 pub mod integrator;
+pub mod kalman;
 pub mod linalg;
 pub mod lqr;
 pub mod params;

@@ -12,7 +12,11 @@ fn structure(name: &str) -> StructureFile {
 fn the_dyke_file_rebuilds_the_published_stiffness_and_damping_matrices() {
     // Dyke, Spencer, Sain & Carlson (1996), as SPEC section 8 prints them.
     let k_paper = [[12.0, -6.84, 0.0], [-6.84, 13.7, -6.84], [0.0, -6.84, 6.84]];
-    let c_paper = [[175.0, -50.0, 0.0], [-50.0, 100.0, -50.0], [0.0, -50.0, 50.0]];
+    let c_paper = [
+        [175.0, -50.0, 0.0],
+        [-50.0, 100.0, -50.0],
+        [0.0, -50.0, 50.0],
+    ];
     let s = structure("dyke_1996");
     assert_eq!(s.name, "dyke_1996");
     assert_eq!(s.m, [98.3; 3]);
@@ -21,8 +25,308 @@ fn the_dyke_file_rebuilds_the_published_stiffness_and_damping_matrices() {
     for i in 0..3 {
         for j in 0..3 {
             // The paper prints K to 3 digits (13.7 for k2 + k3 = 13.68): half its last digit.
-            assert!((k[(i, j)] - 1e5 * k_paper[i][j]).abs() <= 0.05e5, "K[{i}][{j}]");
+            assert!(
+                (k[(i, j)] - 1e5 * k_paper[i][j]).abs() <= 0.05e5,
+                "K[{i}][{j}]"
+            );
             assert!((c[(i, j)] - c_paper[i][j]).abs() < 1e-12, "C[{i}][{j}]");
         }
+    }
+}
+
+use nalgebra::{DMatrix, DVector};
+use semiactive::damper::{Damper, LuGreParams};
+use semiactive::design_model::DesignError;
+use semiactive::excitation::BandLimitedRandom;
+use semiactive::kalman::{KalmanDesign, KalmanNoise, Sensors};
+use semiactive::linalg::spectral_abscissa;
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
+use semiactive::structure::ShearBuilding;
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)
+}
+
+#[test]
+fn one_story_with_a_displacement_sensor_matches_the_riccati_solution_by_hand() {
+    // N = 1, c = 0 (w^2 = k/m), y = x: A P + P A^T - P C^T C P / r + e q e^T = 0 by its entries
+    // (1,1): 2 p12 = p11^2 / r; (2,2): -2 w^2 p12 - p12^2 / r + q = 0;
+    // (1,2): p22 = w^2 p11 + p11 p12 / r.
+    let (m, k, q, r): (f64, f64, f64, f64) = (2.0, 50.0, 0.3, 1e-4);
+    let w2 = k / m;
+    let p12 = r * (-w2 + (w2 * w2 + q / r).sqrt());
+    let p11 = (2.0 * r * p12).sqrt();
+    let p22 = w2 * p11 + p11 * p12 / r;
+    let b = ShearBuilding::new(vec![m], vec![k], vec![0.0]).unwrap();
+    let sensors = Sensors {
+        accelerations: vec![],
+        displacement_x1: true,
+    };
+    let noise = KalmanNoise {
+        q,
+        r_disp: r,
+        ..KalmanNoise::default()
+    };
+    let d = KalmanDesign::new(&b, &sensors, &noise).unwrap();
+    for (got, want) in [
+        (d.p[(0, 0)], p11),
+        (d.p[(0, 1)], p12),
+        (d.p[(1, 0)], p12),
+        (d.p[(1, 1)], p22),
+        (d.l[(0, 0)], p11 / r),
+        (d.l[(1, 0)], p12 / r),
+    ] {
+        assert!(rel(got, want) < 1e-10, "{got} vs {want}");
+    }
+}
+
+#[test]
+fn one_story_with_an_acceleration_sensor_sees_the_force_as_a_known_input() {
+    // y = a = (-k x - c x' - f) / m: C is A's second row, d = -1/m, b = [0, -1/m], e = [0, -1].
+    let b = ShearBuilding::new(vec![2.0], vec![50.0], vec![0.5]).unwrap();
+    let sensors = Sensors {
+        accelerations: vec![0],
+        displacement_x1: false,
+    };
+    let d = KalmanDesign::new(&b, &sensors, &KalmanNoise::default()).unwrap();
+    assert_eq!(d.c.as_slice(), [-25.0, -0.25]);
+    assert_eq!((d.d[0], d.b[1], d.e[1]), (-0.5, -0.5, -1.0));
+    // The filter's residual computed here, not by the solver.
+    let r_inv = 1.0 / d.r[0];
+    let lhs = &d.a * &d.p + &d.p * d.a.transpose() - &d.p * d.c.transpose() * &d.c * &d.p * r_inv
+        + &d.e * d.e.transpose() * d.noise.q;
+    assert!(lhs.norm() < 1e-9 * (d.p.norm() * d.a.norm()), "{lhs}");
+}
+
+fn check_design(name: &str) -> KalmanDesign {
+    let b = structure(name).building().unwrap();
+    let n = b.stories();
+    let d = KalmanDesign::new(&b, &Sensors::full(n), &KalmanNoise::default()).unwrap();
+    let p = &d.p;
+    assert!(
+        (p - p.transpose()).norm() <= 1e-12 * p.norm(),
+        "{name}: P symmetric"
+    );
+    assert!(
+        p.clone().cholesky().is_some(),
+        "{name}: P positive definite (every state is uncertain)"
+    );
+    let r_inv = DMatrix::from_diagonal(&d.r.map(|x| 1.0 / x));
+    let l = p * d.c.transpose() * &r_inv;
+    assert!(
+        (&l - &d.l).norm() <= 1e-12 * l.norm(),
+        "{name}: L = P C^T R^-1"
+    );
+    let lhs = &d.a * p + p * d.a.transpose() - p * d.c.transpose() * &r_inv * &d.c * p
+        + &d.e * d.e.transpose() * d.noise.q;
+    let scale = 2.0 * d.a.norm() * p.norm()
+        + (d.c.transpose() * &r_inv * &d.c).norm() * p.norm().powi(2)
+        + d.noise.q * d.e.norm_squared();
+    assert!(
+        lhs.norm() < 1e-11 * scale,
+        "{name}: residual {:e}",
+        lhs.norm() / scale
+    );
+    let (abscissa, _) = spectral_abscissa(&d.estimator_matrix()).unwrap();
+    assert!(abscissa < 0.0, "{name}: A - L C Hurwitz ({abscissa})");
+    d
+}
+
+#[test]
+fn the_designs_of_the_three_structures_solve_the_filter_riccati_equation() {
+    for name in ["four_story_lab", "ten_story_lab", "dyke_1996"] {
+        check_design(name);
+    }
+}
+
+#[test]
+fn a_sensor_at_a_node_of_a_mode_is_refused_as_unobservable() {
+    // m = [1, 1, 1], k = [1, 1, 2], c = k / 10: the mode [1, 0, -1/2] (K v = 2 M v, C v = 0.2 M v)
+    // does not move floor 2, so a[2] alone cannot see it (2 of the 6 states).
+    let b = ShearBuilding::new(vec![1.0; 3], vec![1.0, 1.0, 2.0], vec![0.1, 0.1, 0.2]).unwrap();
+    let alone = Sensors {
+        accelerations: vec![1],
+        displacement_x1: false,
+    };
+    let e = KalmanDesign::new(&b, &alone, &KalmanNoise::default()).unwrap_err();
+    assert!(matches!(e, DesignError::Unobservable(_)), "{e:?}");
+    let text = e.to_string();
+    assert!(
+        text.contains("2 of the design model's 6 states") && text.contains("a[2]"),
+        "{text}"
+    );
+    // One more sensor off the node sees it; no sensors see nothing.
+    let more = Sensors {
+        accelerations: vec![1, 2],
+        displacement_x1: false,
+    };
+    assert!(KalmanDesign::new(&b, &more, &KalmanNoise::default()).is_ok());
+    let none = Sensors {
+        accelerations: vec![],
+        displacement_x1: false,
+    };
+    let text = KalmanDesign::new(&b, &none, &KalmanNoise::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        text.contains("6 of the design model's 6") && text.contains("no sensors"),
+        "{text}"
+    );
+}
+
+#[test]
+fn noise_intensities_must_be_positive_and_finite() {
+    let b = structure("four_story_lab").building().unwrap();
+    let full = Sensors::full(4);
+    for (name, noise) in [
+        (
+            "kfQ",
+            KalmanNoise {
+                q: 0.0,
+                ..KalmanNoise::default()
+            },
+        ),
+        (
+            "kfRa",
+            KalmanNoise {
+                r_accel: -1.0,
+                ..KalmanNoise::default()
+            },
+        ),
+        (
+            "kfRx",
+            KalmanNoise {
+                r_disp: f64::NAN,
+                ..KalmanNoise::default()
+            },
+        ),
+    ] {
+        match KalmanDesign::new(&b, &full, &noise) {
+            Err(DesignError::Parameter(p)) => assert_eq!(p.name, name),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
+}
+
+#[test]
+fn the_estimator_step_is_exact_for_held_inputs() {
+    let d = check_design("four_story_lab");
+    let (a, x) = ([0.3, -0.2, 0.5, 0.1], [2e-3, 0.0, 0.0, 0.0]);
+    // One step of h equals two of h/2 (exp(F h) = exp(F h/2)^2): exact, not a one-step rule.
+    let mut one = d.estimator();
+    let mut two = d.estimator();
+    one.advance(1.5, &a, &x, 2e-3);
+    two.advance(1.5, &a, &x, 1e-3);
+    two.advance(1.5, &a, &x, 1e-3);
+    let (e1, e2) = (
+        DVector::from_column_slice(one.estimate()),
+        DVector::from_column_slice(two.estimate()),
+    );
+    assert!((&e1 - &e2).norm() < 1e-12 * e1.norm(), "{e1} vs {e2}");
+    // Held long enough, it reaches the equilibrium -F^-1 G_u u of x_hat' = F x_hat + G_u u.
+    let u = DVector::from_column_slice(&[1.5, 0.3, -0.2, 0.5, 0.1, 2e-3]);
+    let want = -d
+        .estimator_matrix()
+        .lu()
+        .solve(&(d.input_matrix() * u))
+        .unwrap();
+    for _ in 0..400 {
+        one.advance(1.5, &a, &x, 0.5);
+    }
+    let got = DVector::from_column_slice(one.estimate());
+    assert!(
+        (&got - &want).norm() < 1e-9 * want.norm(),
+        "{got} vs {want}"
+    );
+    // The slowest error mode decays faster than the structure's slowest mode.
+    let slowest = |m: &DMatrix<f64>| spectral_abscissa(m).unwrap().0;
+    let (filter, open) = (slowest(&d.estimator_matrix()), slowest(&d.a));
+    println!("slowest pole: estimator {filter}, structure {open}");
+    assert!(
+        filter < 2.0 * open,
+        "slowest estimator pole {filter}, structure {open}"
+    );
+}
+
+/// RMS estimation errors of x[1] and xd[1] after 1 s relative to their RMS, and the one-step
+/// floor h RMS(ag) / RMS(xd[1]), for the four-story plant with `damper` at voltage `v`.
+fn estimation_errors(damper: Damper, v: f64) -> ([f64; 2], f64) {
+    let b = structure("four_story_lab").building().unwrap();
+    let mut plant = IsolatedPlant::new(PlantConfig {
+        building: b.clone(),
+        damper,
+        isolation_locked: false,
+        v_max: LuGreParams::V_MAX,
+        rel_tol: 1e-8,
+        abs_tol: 1e-12,
+    })
+    .unwrap();
+    let d = KalmanDesign::new(&b, &Sensors::full(4), &KalmanNoise::default()).unwrap();
+    let mut est = d.estimator();
+    let ag = BandLimitedRandom {
+        duration: 4.0,
+        ..BandLimitedRandom::default()
+    }
+    .samples();
+    let mut out = PlantOutputs::zeros(4);
+    let mut scratch = vec![0.0; plant.dim()];
+    let (mut err, mut sig, mut ag2) = ([0.0; 2], [0.0; 2], 0.0);
+    for (k, &g) in ag.iter().enumerate() {
+        let u = PlantInputs {
+            ag: g,
+            v,
+            f_act: 0.0,
+        };
+        plant.outputs(&u, &mut out, &mut scratch);
+        if k >= 1000 {
+            let e = est.estimate();
+            for (j, (truth, hat)) in [(out.x[0], e[0]), (out.xd[0], e[4])]
+                .into_iter()
+                .enumerate()
+            {
+                err[j] += (truth - hat).powi(2);
+                sig[j] += truth * truth;
+            }
+            ag2 += g * g;
+        }
+        est.advance(out.f, &out.a, &out.x, 1e-3);
+        plant.step(&u, 1e-3).unwrap();
+    }
+    let floor = 1e-3 * (ag2 / sig[1]).sqrt();
+    ([(err[0] / sig[0]).sqrt(), (err[1] / sig[1]).sqrt()], floor)
+}
+
+#[test]
+fn the_estimate_follows_the_plant_up_to_the_unknown_ground_motion_of_one_step() {
+    // The plant (design model = plant) under the 0-20 Hz random motion; the estimator sees
+    // a[i], x[1] and f at each 1 ms sample, held over the step (the FMU's timing), never ag. The
+    // estimate at t_k uses the samples up to t_(k-1), so xd[1] misses the unknown ground motion
+    // of the last step, about h RMS(ag): the floor no estimator without ag can beat. With the
+    // damper the force moves within the step while the estimator holds its sample (the damper
+    // nearly locks the isolation layer, so xd[1] is small against h RMS(ag)).
+    for (what, damper, v, xd_bound) in [
+        ("no damper", Damper::None, 0.0, 0.02),
+        (
+            "LuGre at 0 V",
+            Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+            0.0,
+            0.35,
+        ),
+        (
+            "LuGre at 0.5 V",
+            Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+            0.5,
+            0.75,
+        ),
+    ] {
+        let ([ex, exd], floor) = estimation_errors(damper, v);
+        println!(
+            "{what}: RMS error / RMS: x[1] {ex:.2e}, xd[1] {exd:.2e} (one-step floor {floor:.2e})"
+        );
+        assert!(ex < 0.02, "{what}: x[1] {ex}");
+        assert!(
+            exd < xd_bound && exd < 3.0 * floor,
+            "{what}: xd[1] {exd}, floor {floor}"
+        );
     }
 }
