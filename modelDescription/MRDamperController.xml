@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{a8d6b496-f2a5-e3ed-4c9a-baf48b104d8f}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{feb14b03-4222-ec1e-6ebf-5a2e26de8b10}" description="Semi-active MR damper controller for the 4-story structure &quot;four_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant), on the measured states or their Kalman estimate" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
@@ -19,6 +20,8 @@
     <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
     <Unit name="1/N2"><BaseUnit kg="-2" m="-2" s="4"/></Unit>
     <Unit name="m/(N.s)"><BaseUnit kg="-1" s="1"/></Unit>
+    <Unit name="m2/s3"><BaseUnit m="2" s="-3"/></Unit>
+    <Unit name="m2.s"><BaseUnit m="2" s="1"/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="ForceLaw" description="Law giving the desired damper force f_d">
@@ -34,6 +37,12 @@
         <Item name="adaptiveInverse" value="1" description="Adaptive inverse, paper eq. (31) with on-line identified LuGre parameters"/>
         <Item name="fixedInverse" value="2" description="Eq. (31) with the initial parameters, no adaptation"/>
         <Item name="clippedOnOff" value="3" description="Clipped on-off (Dyke et al. 1996): vMax if (f_d - f_meas) f_meas &gt; 0, else 0"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Feedback" description="Where the states the laws act on come from">
+      <Enumeration>
+        <Item name="fullState" value="0" description="The inputs x[i], xd[i] are the states"/>
+        <Item name="kalman" value="1" description="Steady-state Kalman filter from the floor accelerations a[i], x[1] and f_meas"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -334,6 +343,74 @@
     <ScalarVariable name="Fc_hat" valueReference="71" description="Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="feedback" valueReference="72" description="Feedback: 0 full state, 1 Kalman estimate" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Feedback" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="kfQ" valueReference="73" description="Kalman design: intensity of the ground acceleration as white process noise (default: the 0-20 Hz, 0.5 m/s2 RMS random motion, sigma^2 / (2 * 20 Hz), rounded up); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s3" min="0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="kfRa" valueReference="74" description="Kalman design: noise intensity of each acceleration sensor (default: 0.01 m/s2 RMS sampled at 1 kHz); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s3" min="0" start="0.0000001"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="kfRx" valueReference="75" description="Kalman design: noise intensity of the x[1] sensor (default: 10 um RMS sampled at 1 kHz); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2.s" min="0" start="0.0000000000001"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="kalman_residual" valueReference="76" description="Normalized residual of the Kalman filter&apos;s Riccati equation; 0 unless feedback = kalman" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="a[1]" valueReference="77" description="Measured absolute acceleration of floor 1 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="a[2]" valueReference="78" description="Measured absolute acceleration of floor 2 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="a[3]" valueReference="79" description="Measured absolute acceleration of floor 3 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="a[4]" valueReference="80" description="Measured absolute acceleration of floor 4 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="x_hat[1]" valueReference="81" description="Displacement of floor 1 the laws act on: the Kalman estimate, or x[1] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="x_hat[2]" valueReference="82" description="Displacement of floor 2 the laws act on: the Kalman estimate, or x[2] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="x_hat[3]" valueReference="83" description="Displacement of floor 3 the laws act on: the Kalman estimate, or x[3] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="x_hat[4]" valueReference="84" description="Displacement of floor 4 the laws act on: the Kalman estimate, or x[4] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="xd_hat[1]" valueReference="85" description="Velocity of floor 1 the laws act on: the Kalman estimate, or xd[1] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="xd_hat[2]" valueReference="86" description="Velocity of floor 2 the laws act on: the Kalman estimate, or xd[2] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="xd_hat[3]" valueReference="87" description="Velocity of floor 3 the laws act on: the Kalman estimate, or xd[3] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="xd_hat[4]" valueReference="88" description="Velocity of floor 4 the laws act on: the Kalman estimate, or xd[4] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -354,28 +431,45 @@
       <Unknown index="70" dependencies="46 47 48 49 50 51 52 53 54 55"/>
       <Unknown index="71" dependencies="46 47 48 49 50 51 52 53 54 55"/>
       <Unknown index="72" dependencies="46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="82" dependencies="46"/>
+      <Unknown index="83" dependencies="47"/>
+      <Unknown index="84" dependencies="48"/>
+      <Unknown index="85" dependencies="49"/>
+      <Unknown index="86" dependencies="50"/>
+      <Unknown index="87" dependencies="51"/>
+      <Unknown index="88" dependencies="52"/>
+      <Unknown index="89" dependencies="53"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
-      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="77" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="82" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="83" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="84" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 46 47 48 49 50 51 52 53 54 55 73 74 75 76 78 79 80 81"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,9 +1,10 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{3dbb46a9-9d18-6f74-5127-9e2a146f9674}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{78e636f0-d564-9386-3e63-02197b6f4dda}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant), on the measured states or their Kalman estimate" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
     <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
@@ -19,6 +20,8 @@
     <Unit name="s2/m2"><BaseUnit m="-2" s="2"/></Unit>
     <Unit name="1/N2"><BaseUnit kg="-2" m="-2" s="4"/></Unit>
     <Unit name="m/(N.s)"><BaseUnit kg="-1" s="1"/></Unit>
+    <Unit name="m2/s3"><BaseUnit m="2" s="-3"/></Unit>
+    <Unit name="m2.s"><BaseUnit m="2" s="1"/></Unit>
   </UnitDefinitions>
   <TypeDefinitions>
     <SimpleType name="ForceLaw" description="Law giving the desired damper force f_d">
@@ -34,6 +37,12 @@
         <Item name="adaptiveInverse" value="1" description="Adaptive inverse, paper eq. (31) with on-line identified LuGre parameters"/>
         <Item name="fixedInverse" value="2" description="Eq. (31) with the initial parameters, no adaptation"/>
         <Item name="clippedOnOff" value="3" description="Clipped on-off (Dyke et al. 1996): vMax if (f_d - f_meas) f_meas &gt; 0, else 0"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="Feedback" description="Where the states the laws act on come from">
+      <Enumeration>
+        <Item name="fullState" value="0" description="The inputs x[i], xd[i] are the states"/>
+        <Item name="kalman" value="1" description="Steady-state Kalman filter from the floor accelerations a[i], x[1] and f_meas"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -454,6 +463,146 @@
     <ScalarVariable name="Fc_hat" valueReference="101" description="Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="feedback" valueReference="102" description="Feedback: 0 full state, 1 Kalman estimate" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="Feedback" min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="kfQ" valueReference="103" description="Kalman design: intensity of the ground acceleration as white process noise (default: the 0-20 Hz, 0.5 m/s2 RMS random motion, sigma^2 / (2 * 20 Hz), rounded up); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s3" min="0" start="0.01"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="kfRa" valueReference="104" description="Kalman design: noise intensity of each acceleration sensor (default: 0.01 m/s2 RMS sampled at 1 kHz); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s3" min="0" start="0.0000001"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="kfRx" valueReference="105" description="Kalman design: noise intensity of the x[1] sensor (default: 10 um RMS sampled at 1 kHz); must be &gt; 0" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2.s" min="0" start="0.0000000000001"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="kalman_residual" valueReference="106" description="Normalized residual of the Kalman filter&apos;s Riccati equation; 0 unless feedback = kalman" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="a[1]" valueReference="107" description="Measured absolute acceleration of floor 1 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="a[2]" valueReference="108" description="Measured absolute acceleration of floor 2 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="a[3]" valueReference="109" description="Measured absolute acceleration of floor 3 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="a[4]" valueReference="110" description="Measured absolute acceleration of floor 4 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="a[5]" valueReference="111" description="Measured absolute acceleration of floor 5 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="a[6]" valueReference="112" description="Measured absolute acceleration of floor 6 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="a[7]" valueReference="113" description="Measured absolute acceleration of floor 7 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="a[8]" valueReference="114" description="Measured absolute acceleration of floor 8 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="a[9]" valueReference="115" description="Measured absolute acceleration of floor 9 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="a[10]" valueReference="116" description="Measured absolute acceleration of floor 10 (used only when feedback = kalman)" causality="input" variability="continuous">
+      <Real unit="m/s2" min="-100" max="100" start="0"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="x_hat[1]" valueReference="117" description="Displacement of floor 1 the laws act on: the Kalman estimate, or x[1] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="x_hat[2]" valueReference="118" description="Displacement of floor 2 the laws act on: the Kalman estimate, or x[2] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="x_hat[3]" valueReference="119" description="Displacement of floor 3 the laws act on: the Kalman estimate, or x[3] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="x_hat[4]" valueReference="120" description="Displacement of floor 4 the laws act on: the Kalman estimate, or x[4] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="x_hat[5]" valueReference="121" description="Displacement of floor 5 the laws act on: the Kalman estimate, or x[5] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="x_hat[6]" valueReference="122" description="Displacement of floor 6 the laws act on: the Kalman estimate, or x[6] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="x_hat[7]" valueReference="123" description="Displacement of floor 7 the laws act on: the Kalman estimate, or x[7] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="x_hat[8]" valueReference="124" description="Displacement of floor 8 the laws act on: the Kalman estimate, or x[8] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="x_hat[9]" valueReference="125" description="Displacement of floor 9 the laws act on: the Kalman estimate, or x[9] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="x_hat[10]" valueReference="126" description="Displacement of floor 10 the laws act on: the Kalman estimate, or x[10] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="xd_hat[1]" valueReference="127" description="Velocity of floor 1 the laws act on: the Kalman estimate, or xd[1] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="xd_hat[2]" valueReference="128" description="Velocity of floor 2 the laws act on: the Kalman estimate, or xd[2] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="xd_hat[3]" valueReference="129" description="Velocity of floor 3 the laws act on: the Kalman estimate, or xd[3] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="xd_hat[4]" valueReference="130" description="Velocity of floor 4 the laws act on: the Kalman estimate, or xd[4] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="xd_hat[5]" valueReference="131" description="Velocity of floor 5 the laws act on: the Kalman estimate, or xd[5] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="xd_hat[6]" valueReference="132" description="Velocity of floor 6 the laws act on: the Kalman estimate, or xd[6] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="xd_hat[7]" valueReference="133" description="Velocity of floor 7 the laws act on: the Kalman estimate, or xd[7] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="xd_hat[8]" valueReference="134" description="Velocity of floor 8 the laws act on: the Kalman estimate, or xd[8] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="xd_hat[9]" valueReference="135" description="Velocity of floor 9 the laws act on: the Kalman estimate, or xd[9] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="xd_hat[10]" valueReference="136" description="Velocity of floor 10 the laws act on: the Kalman estimate, or xd[10] with fullState" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -474,28 +623,69 @@
       <Unknown index="100" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
       <Unknown index="101" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
       <Unknown index="102" dependencies="64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="118" dependencies="64"/>
+      <Unknown index="119" dependencies="65"/>
+      <Unknown index="120" dependencies="66"/>
+      <Unknown index="121" dependencies="67"/>
+      <Unknown index="122" dependencies="68"/>
+      <Unknown index="123" dependencies="69"/>
+      <Unknown index="124" dependencies="70"/>
+      <Unknown index="125" dependencies="71"/>
+      <Unknown index="126" dependencies="72"/>
+      <Unknown index="127" dependencies="73"/>
+      <Unknown index="128" dependencies="74"/>
+      <Unknown index="129" dependencies="75"/>
+      <Unknown index="130" dependencies="76"/>
+      <Unknown index="131" dependencies="77"/>
+      <Unknown index="132" dependencies="78"/>
+      <Unknown index="133" dependencies="79"/>
+      <Unknown index="134" dependencies="80"/>
+      <Unknown index="135" dependencies="81"/>
+      <Unknown index="136" dependencies="82"/>
+      <Unknown index="137" dependencies="83"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
-      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="91" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="92" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="93" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="94" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
+      <Unknown index="137" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 45 46 47 48 49 50 51 52 53 54 55 56 57 58 59 60 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 103 104 105 106 108 109 110 111 112 113 114 115 116 117"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

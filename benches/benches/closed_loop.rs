@@ -74,6 +74,7 @@ fn closed_loop(cr: &mut Criterion) {
                 let uc = ControllerInputs {
                     x: &pout.x,
                     xd: &pout.xd,
+                    a: &pout.a,
                     f_meas: pout.f,
                     v_meas: 0.0,
                 };

@@ -119,6 +119,8 @@ pub fn controller(
 pub struct Sample {
     pub x: Vec<f64>,
     pub xd: Vec<f64>,
+    /// Absolute floor accelerations (the Kalman estimator's measurements).
+    pub a: Vec<f64>,
     pub f: f64,
 }
 
@@ -127,6 +129,7 @@ impl Sample {
         ControllerInputs {
             x: &self.x,
             xd: &self.xd,
+            a: &self.a,
             f_meas: self.f,
             v_meas: 0.0,
         }
@@ -152,6 +155,7 @@ pub fn recorded_samples(ag: &[f64]) -> Vec<Sample> {
         rec.push(Sample {
             x: out.x.clone(),
             xd: out.xd.clone(),
+            a: out.a.clone(),
             f: out.f,
         });
     }

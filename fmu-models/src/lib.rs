@@ -57,6 +57,8 @@ pub const UNITS: &[Unit] = &[
     unit("s2/m2", 0, -2, 2, 0),
     unit("1/N2", -2, -2, 4, 0),
     unit("m/(N.s)", -1, 0, 1, 0),
+    unit("m2/s3", 0, 2, -3, 0),
+    unit("m2.s", 0, 2, 1, 0),
 ];
 
 const fn unit(name: &'static str, kg: i32, m: i32, s: i32, a: i32) -> Unit {

@@ -4,12 +4,18 @@
 //! At a sample t_k, [`MrDamperController::outputs`] computes everything from the inputs at t_k
 //! (x, x', f_meas, v_meas) and the internal state; [`MrDamperController::advance`] then moves the
 //! internal state (W1 filter, identifier, observers, last command) to t_k + h with the inputs
-//! held. Neither allocates.
+//! held. Neither allocates (except the Kalman estimator's first step of a new step size).
+//!
+//! With [`Feedback::Kalman`] (SPEC 7) the states every law uses are the estimate x_hat(t_k) of
+//! [`crate::kalman`], propagated over [t_(k-1), t_k] with the measurements (a, x[1], f_meas) set
+//! at t_(k-1); the measurements set at t_k enter at the next step, so f_d at t_k does not feed
+//! through from a or x.
 
 use crate::choice::{Choice, Selector};
 use crate::design_model::DesignError;
 use crate::hinf::{BilinearHinfLaw, DesiredDamping, HinfDesign, HinfWeights, WeightFilter};
 use crate::identification::{IdentifierConfig, NUM_PARAMS};
+use crate::kalman::{Feedback, KalmanDesign, KalmanEstimator, KalmanNoise, Sensors};
 use crate::lqr::{LqrDesign, LqrLaw, LqrWeights};
 use crate::params::InvalidParameter;
 use crate::structure::ShearBuilding;
@@ -66,6 +72,10 @@ pub struct ControllerConfig {
     pub identifier: IdentifierConfig,
     /// Feed the identifier the measured voltage input instead of the controller's own command.
     pub use_measured_voltage: bool,
+    /// Where the states come from: the inputs, or the Kalman estimate (SPEC 7).
+    pub feedback: Feedback,
+    /// Noise intensities of the Kalman design (validated whatever the feedback).
+    pub kalman: KalmanNoise,
 }
 
 impl Default for ControllerConfig {
@@ -78,6 +88,8 @@ impl Default for ControllerConfig {
             voltage: VoltageLawConfig::default(),
             identifier: IdentifierConfig::default(),
             use_measured_voltage: false,
+            feedback: Feedback::FullState,
+            kalman: KalmanNoise::default(),
         }
     }
 }
@@ -119,6 +131,8 @@ impl From<DesignError> for ControllerError {
 pub struct ControllerInputs<'a> {
     pub x: &'a [f64],
     pub xd: &'a [f64],
+    /// Absolute floor accelerations (N; read only with [`Feedback::Kalman`], may be empty else).
+    pub a: &'a [f64],
     pub f_meas: f64,
     pub v_meas: f64,
 }
@@ -150,6 +164,8 @@ pub struct DesignSummary {
     pub gamma_used: f64,
     /// Normalized residual of the Riccati equation (0 when not designed).
     pub riccati_residual: f64,
+    /// Normalized residual of the Kalman filter's Riccati equation (0 with full-state feedback).
+    pub kalman_residual: f64,
 }
 
 /// Length of [`MrDamperController::state`] beyond the filter states: voltage-law state + v_prev.
@@ -185,6 +201,8 @@ pub struct MrDamperController {
     voltage: VoltageController,
     /// The command of the last sample: the voltage that acted while the next f_meas built up.
     v_prev: f64,
+    /// The Kalman estimator (with [`Feedback::Kalman`]).
+    estimator: Option<KalmanEstimator>,
 }
 
 impl MrDamperController {
@@ -193,6 +211,7 @@ impl MrDamperController {
         config.design_model.validate()?;
         config.hinf.validate()?;
         config.lqr.validate()?;
+        config.kalman.validate()?;
         let voltage = VoltageController::new(config.voltage, config.identifier.clone())?;
         let mut summary = DesignSummary::default();
         let force_law = match config.force_law {
@@ -203,6 +222,7 @@ impl MrDamperController {
                     gamma_min: d.gamma_min,
                     gamma_used: d.gamma,
                     riccati_residual: d.riccati.residual_normalized,
+                    kalman_residual: 0.0,
                 };
                 // The step is reset to the communication step at every advance.
                 let filter = d.weight_filter(1e-3)?;
@@ -218,12 +238,22 @@ impl MrDamperController {
                 ForceLawState::Lqr(d.law())
             }
         };
+        let estimator = match config.feedback {
+            Feedback::FullState => None,
+            Feedback::Kalman => {
+                let n = config.design_model.stories();
+                let d = KalmanDesign::new(&config.design_model, &Sensors::full(n), &config.kalman)?;
+                summary.kalman_residual = d.riccati.residual_normalized;
+                Some(d.estimator())
+            }
+        };
         Ok(MrDamperController {
             config,
             summary,
             force_law,
             voltage,
             v_prev: 0.0,
+            estimator,
         })
     }
 
@@ -239,14 +269,27 @@ impl MrDamperController {
         self.config.design_model.stories()
     }
 
-    /// c_d and f_d at these inputs.
-    fn desired(&self, u: &ControllerInputs) -> DesiredDamping {
+    /// The states the laws act on: the inputs (x, x') or the Kalman estimate at this sample.
+    pub fn states<'a>(&'a self, u: &ControllerInputs<'a>) -> (&'a [f64], &'a [f64]) {
+        match &self.estimator {
+            None => (u.x, u.xd),
+            Some(e) => e.estimate().split_at(e.stories()),
+        }
+    }
+
+    /// The Kalman estimate [x_hat; xd_hat] (None with full-state feedback).
+    pub fn estimate(&self) -> Option<&[f64]> {
+        self.estimator.as_ref().map(|e| e.estimate())
+    }
+
+    /// c_d and f_d at the states (x, x').
+    fn desired(&self, x: &[f64], xd: &[f64]) -> DesiredDamping {
         match &self.force_law {
             ForceLawState::None => DesiredDamping::default(),
-            ForceLawState::Hinf { law, x_w, .. } => law.desired_damping_parts(u.x, u.xd, x_w),
+            ForceLawState::Hinf { law, x_w, .. } => law.desired_damping_parts(x, xd, x_w),
             ForceLawState::Lqr(law) => {
-                let f_d = law.desired_force_parts(u.x, u.xd);
-                let xd1 = u.xd[0];
+                let f_d = law.desired_force_parts(x, xd);
+                let xd1 = xd[0];
                 // An equivalent damping for the record; 0 where x1' = 0.
                 let c_d = if xd1 != 0.0 { f_d / xd1 } else { 0.0 };
                 DesiredDamping { c_d, f_d }
@@ -264,8 +307,9 @@ impl MrDamperController {
 
     /// All outputs at a sample, from that sample's inputs.
     pub fn outputs(&self, u: &ControllerInputs, out: &mut ControllerOutputs) {
-        let DesiredDamping { c_d, f_d } = self.desired(u);
-        let xd1 = u.xd[0];
+        let (x, xd) = self.states(u);
+        let DesiredDamping { c_d, f_d } = self.desired(x, xd);
+        let xd1 = xd[0];
         let v_act = self.v_acting(u);
         let id = self.voltage.identifier();
         out.c_d = c_d;
@@ -288,11 +332,19 @@ impl MrDamperController {
     /// this sample (what the plant applies over the step).
     pub fn advance(&mut self, u: &ControllerInputs, v_command: f64, h: f64) {
         let v_act = self.v_acting(u);
+        let (x, xd) = match &self.estimator {
+            None => (u.x, u.xd),
+            Some(e) => e.estimate().split_at(e.stories()),
+        };
         if let ForceLawState::Hinf { filter, x_w, .. } = &mut self.force_law {
             filter.set_step(h);
-            filter.step_parts(u.x, u.xd, x_w);
+            filter.step_parts(x, xd, x_w);
         }
-        self.voltage.update(u.xd[0], v_act, u.f_meas, h);
+        self.voltage.update(xd[0], v_act, u.f_meas, h);
+        // Last: the laws above used x_hat(t_k); the samples of t_k move it to t_k + h.
+        if let Some(e) = &mut self.estimator {
+            e.advance(u.f_meas, u.a, u.x, h);
+        }
         self.v_prev = v_command;
     }
 
@@ -303,17 +355,21 @@ impl MrDamperController {
         }
         self.voltage.reset();
         self.v_prev = 0.0;
+        if let Some(e) = &mut self.estimator {
+            e.reset();
+        }
     }
 
-    /// The internal state as a flat vector: [x_w, voltage-law state, v_prev].
+    /// The internal state as a flat vector: [x_w, voltage-law state, v_prev, x_hat (Kalman)].
     pub fn state(&self, out: &mut Vec<f64>) {
         out.extend_from_slice(self.force_law.filter_state());
         out.extend_from_slice(&self.voltage.state());
         out.push(self.v_prev);
+        out.extend_from_slice(self.estimate().unwrap_or(&[]));
     }
 
     pub fn state_len(&self) -> usize {
-        self.force_law.filter_state().len() + FIXED_STATE
+        self.force_law.filter_state().len() + FIXED_STATE + self.estimate().map_or(0, <[f64]>::len)
     }
 
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
@@ -333,6 +389,9 @@ impl MrDamperController {
             .map_err(|e| e.to_string())?;
         if let ForceLawState::Hinf { x_w, .. } = &mut self.force_law {
             x_w.copy_from_slice(&s[..nw]);
+        }
+        if let Some(e) = &mut self.estimator {
+            e.set_estimate(&s[nw + FIXED_STATE..])?;
         }
         self.v_prev = s[nw + VOLTAGE_STATE_LEN];
         Ok(())

@@ -16,6 +16,7 @@ use semiactive::controller::{
 use semiactive::damper::LuGreParams;
 use semiactive::hinf::HinfWeights;
 use semiactive::identification::IdentifierConfig;
+use semiactive::kalman::KalmanNoise;
 use semiactive::lqr::LqrWeights;
 use semiactive::structure::{ShearBuilding, StructureFile};
 use semiactive::voltage::VoltageLawConfig;
@@ -87,6 +88,12 @@ impl MrDamperControllerFmu {
             },
             identifier,
             use_measured_voltage: v[l.use_measured_voltage] != 0.0,
+            feedback: variables::feedbacks().read(v, l.feedback)?,
+            kalman: KalmanNoise {
+                q: v[l.kf_q],
+                r_accel: v[l.kf_ra],
+                r_disp: v[l.kf_rx],
+            },
         };
         Ok(config)
     }
@@ -96,6 +103,7 @@ impl MrDamperControllerFmu {
         ControllerInputs {
             x: &v[l.x],
             xd: &v[l.xd],
+            a: &v[l.a],
             f_meas: v[l.f_meas],
             v_meas: v[l.v_meas],
         }
@@ -122,6 +130,19 @@ impl MrDamperControllerFmu {
             values[vr] = x;
         }
         values[l.theta].copy_from_slice(&o.theta);
+        match c.estimate() {
+            Some(e) => {
+                let (x, xd) = e.split_at(l.x_hat.len());
+                values[l.x_hat].copy_from_slice(x);
+                values[l.xd_hat].copy_from_slice(xd);
+            }
+            None => {
+                for i in 0..l.x_hat.len() {
+                    values[l.x_hat.vr(i)] = values[l.x.vr(i)];
+                    values[l.xd_hat.vr(i)] = values[l.xd.vr(i)];
+                }
+            }
+        }
     }
 }
 
@@ -146,13 +167,16 @@ impl Model for MrDamperControllerFmu {
         values[self.layout.gamma_min] = s.gamma_min;
         values[self.layout.gamma_used] = s.gamma_used;
         values[self.layout.riccati_residual] = s.riccati_residual;
+        values[self.layout.kalman_residual] = s.kalman_residual;
         log.event(&format!(
-            "MRDamperController: forceLaw {:?}, voltageLaw {:?}, gamma_min {}, gamma {}, Riccati residual {:e}",
+            "MRDamperController: forceLaw {:?}, voltageLaw {:?}, feedback {:?}, gamma_min {}, gamma {}, Riccati residual {:e}, Kalman residual {:e}",
             controller.config().force_law,
             controller.voltage_law(),
+            controller.config().feedback,
             s.gamma_min,
             s.gamma_used,
-            s.riccati_residual
+            s.riccati_residual,
+            s.kalman_residual
         ));
         self.write_outputs(&controller, values);
         Ok(controller)

@@ -9,6 +9,7 @@ use semiactive::hinf::HinfWeights;
 use semiactive::identification::{
     IdentifierConfig, DEFAULT_ADAPTATION_GAIN, DEFAULT_BOUND_FACTOR, DEFAULT_RHO_N,
 };
+use semiactive::kalman::{Feedback, KalmanNoise};
 use semiactive::lqr::LqrWeights;
 use semiactive::structure::{StructureFile, MAX_STORIES};
 use semiactive::voltage::{VoltageLaw, DEFAULT_DELTA};
@@ -19,6 +20,10 @@ pub fn force_laws() -> Selection<ForceLaw> {
 
 pub fn voltage_laws() -> Selection<VoltageLaw> {
     Selection::all("VoltageLaw", "Law turning f_d into the damper voltage v")
+}
+
+pub fn feedbacks() -> Selection<Feedback> {
+    Selection::all("Feedback", "Where the states the laws act on come from")
 }
 
 /// The initial estimates of the identifier (Table I initial values).
@@ -44,6 +49,7 @@ layout! {
         structure: &StructureFile,
         force_laws: &Selection<ForceLaw>,
         voltage_laws: &Selection<VoltageLaw>,
+        feedbacks: &Selection<Feedback>,
     ) {
         m: VrRange = t.parameter_array("m", Some("kg"), &structure.m, NON_NEGATIVE, |i| {
             format!("Design model: mass of floor {i} (floor 1 is the isolation layer); must be > 0")
@@ -116,6 +122,24 @@ layout! {
         sigma2a_hat: Vr = t.output("sigma2a_hat", Some("N.s/m"), &t.inputs(), "Estimated sigma2a = theta[4] - sigma1 (eq. 13)"),
         sigma2b_hat: Vr = t.output("sigma2b_hat", Some("N.s/(m.V)"), &t.inputs(), "Estimated sigma2b (eq. 13)"),
         fc_hat: Vr = t.output("Fc_hat", Some("N"), &t.inputs(), "Estimated Fc = sigma1 theta[1] / theta[3] (eq. 13)"),
+
+        // Output feedback (SPEC 7), after the variables above so that no value reference moves.
+        feedback: Vr = feedbacks.parameter(t, "Feedback", Feedback::FullState),
+        kf_q: Vr = t.parameter("kfQ", Some("m2/s3"), KalmanNoise::default().q, NON_NEGATIVE, "Kalman design: intensity of the ground acceleration as white process noise (default: the 0-20 Hz, 0.5 m/s2 RMS random motion, sigma^2 / (2 * 20 Hz), rounded up); must be > 0"),
+        kf_ra: Vr = t.parameter("kfRa", Some("m2/s3"), KalmanNoise::default().r_accel, NON_NEGATIVE, "Kalman design: noise intensity of each acceleration sensor (default: 0.01 m/s2 RMS sampled at 1 kHz); must be > 0"),
+        kf_rx: Vr = t.parameter("kfRx", Some("m2.s"), KalmanNoise::default().r_disp, NON_NEGATIVE, "Kalman design: noise intensity of the x[1] sensor (default: 10 um RMS sampled at 1 kHz); must be > 0"),
+        kalman_residual: Vr = t.calculated_parameter("kalman_residual", None, "Normalized residual of the Kalman filter's Riccati equation; 0 unless feedback = kalman"),
+        a: VrRange = t.input_array("a", Some("m/s2"), structure.m.len(), MOTION_RANGE, |i| {
+            format!("Measured absolute acceleration of floor {i} (used only when feedback = kalman)")
+        }),
+        // The estimate at t_k comes from the measurements up to t_(k-1): with feedback = kalman no
+        // output feeds through from a or x; with fullState x_hat = x and xd_hat = xd.
+        x_hat: VrRange = t.array(structure.m.len(), |t, i| {
+            t.output(&format!("x_hat[{i}]"), Some("m"), &[x.vr(i - 1)], &format!("Displacement of floor {i} the laws act on: the Kalman estimate, or x[{i}] with fullState"))
+        }),
+        xd_hat: VrRange = t.array(structure.m.len(), |t, i| {
+            t.output(&format!("xd_hat[{i}]"), Some("m/s"), &[xd.vr(i - 1)], &format!("Velocity of floor {i} the laws act on: the Kalman estimate, or xd[{i}] with fullState"))
+        }),
     }
 }
 
@@ -123,15 +147,16 @@ pub fn describe(structure: &StructureFile) -> (ModelInfo, Layout) {
     let n = structure.m.len();
     assert!((1..=MAX_STORIES).contains(&n));
     let mut t = VariableTable::with_units(crate::UNITS);
-    let (force_laws, voltage_laws) = (force_laws(), voltage_laws());
-    let layout = Layout::declare(&mut t, structure, &force_laws, &voltage_laws);
+    let (force_laws, voltage_laws, feedbacks) = (force_laws(), voltage_laws(), feedbacks());
+    let layout = Layout::declare(&mut t, structure, &force_laws, &voltage_laws, &feedbacks);
     let description = format!(
-        "Semi-active MR damper controller for the {n}-story structure \"{}\": force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant)",
+        "Semi-active MR damper controller for the {n}-story structure \"{}\": force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant), on the measured states or their Kalman estimate",
         structure.name
     );
     let enumerations = vec![
         force_laws.enumeration_type(),
         voltage_laws.enumeration_type(),
+        feedbacks.enumeration_type(),
     ];
     (
         ModelInfo::new(super::MODEL_IDENTIFIER, description, t, enumerations),
