@@ -6,19 +6,22 @@
 //!     [--structure structures/ten_story_lab.toml] [--rho 1] [--m0 0] [--wc 20] \
 //!     [--gamma-factor 1.2] [--gamma 0] [--eps-rel 1e-6] \
 //!     [--q-accel 1] [--q-drift 0] [--q-vel 0] [--r-force 1e-3] \
-//!     [--samples 8] [--seed 1] [--h 1e-3]
+//!     [--samples 8] [--seed 1] [--h 1e-3] [--kf-q 1e-2] [--kf-ra 1e-7] [--kf-rx 1e-13]
 //! ```
 //!
 //! Without `--structure` the built-in four-story lab model is used. The output has the design
 //! matrices (A, b1, C11, C_p, P, ...; matrices as arrays of rows), gamma_min and gamma, the
 //! Riccati residuals and iteration counts, the LQR problem (A, B, Q, S, R) with X and K, and
 //! `samples` seeded random generalized states x_s with the law's c_d, f_d, the LQR force and
-//! one weighting-filter step of length h from each.
+//! one weighting-filter step of length h from each; and the Kalman design of SPEC 7 (the
+//! estimator model b, e, C, d, R, the covariance P and gain L) with one exact estimator step of
+//! length h from a seeded x_hat and input u = [f; y] (tests/python/test_kalman.py).
 
 use nalgebra::{DMatrix, DVector};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use semiactive::hinf::{DesiredDamping, HinfDesign, HinfWeights};
+use semiactive::kalman::{KalmanDesign, KalmanNoise, Sensors};
 use semiactive::lqr::{LqrDesign, LqrWeights};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use std::fmt::Write;
@@ -52,6 +55,7 @@ struct Args {
     structure: Option<String>,
     hinf: HinfWeights,
     lqr: LqrWeights,
+    kalman: KalmanNoise,
     samples: usize,
     seed: u64,
     h: f64,
@@ -62,6 +66,7 @@ fn parse_args() -> Result<Args, String> {
         structure: None,
         hinf: HinfWeights::default(),
         lqr: LqrWeights::default(),
+        kalman: KalmanNoise::default(),
         samples: 8,
         seed: 1,
         h: 1e-3,
@@ -86,6 +91,9 @@ fn parse_args() -> Result<Args, String> {
             "--q-vel" => a.lqr.q_vel = float()?,
             "--r-force" => a.lqr.r_force = float()?,
             "--h" => a.h = float()?,
+            "--kf-q" => a.kalman.q = float()?,
+            "--kf-ra" => a.kalman.r_accel = float()?,
+            "--kf-rx" => a.kalman.r_disp = float()?,
             "--samples" => {
                 let v = value()?;
                 a.samples = v.parse().map_err(|e| format!("--samples {v}: {e}"))?
@@ -97,7 +105,8 @@ fn parse_args() -> Result<Args, String> {
             "--help" | "-h" => {
                 return Err("usage: hinf_design [--structure FILE.toml] [--rho R] [--m0 M] [--wc HZ] \
                             [--gamma-factor F] [--gamma G] [--eps-rel E] [--q-accel Q] [--q-drift Q] \
-                            [--q-vel Q] [--r-force R] [--samples K] [--seed S] [--h H]"
+                            [--q-vel Q] [--r-force R] [--samples K] [--seed S] [--h H] \
+                            [--kf-q Q] [--kf-ra R] [--kf-rx R]"
                     .into())
             }
             other => return Err(format!("unknown argument {other} (try --help)")),
@@ -221,6 +230,48 @@ fn run() -> Result<String, String> {
         num(lqr.residual),
         lr.sign_iterations,
         lr.newton_steps
+    );
+    let kf =
+        KalmanDesign::new(&building, &Sensors::full(n), &args.kalman).map_err(|e| e.to_string())?;
+    let mut estimator = kf.estimator();
+    let x_hat: Vec<f64> = (0..2 * n)
+        .map(|j| if j < n { 1e-2 } else { 1e-1 } * rng.gen_range(-1.0..1.0))
+        .collect();
+    let (f, a, x1) = (
+        10.0 * rng.gen_range(-1.0..1.0),
+        (0..n).map(|_| rng.gen_range(-1.0..1.0)).collect::<Vec<_>>(),
+        1e-2 * rng.gen_range(-1.0..1.0),
+    );
+    estimator.set_estimate(&x_hat)?;
+    let mut x = vec![0.0; n];
+    x[0] = x1;
+    estimator.advance(f, &a, &x, args.h);
+    let mut u = vec![f];
+    u.extend_from_slice(&a);
+    u.push(x1);
+    let _ = writeln!(
+        w,
+        "  \"kalman\": {{\"q\": {}, \"r\": {},",
+        num(kf.noise.q),
+        dvec_json(&kf.r)
+    );
+    let _ = writeln!(w, "    \"b\": {},", dvec_json(&kf.b));
+    let _ = writeln!(w, "    \"e\": {},", dvec_json(&kf.e));
+    let _ = writeln!(w, "    \"C\": {},", mat_json(&kf.c));
+    let _ = writeln!(w, "    \"d\": {},", dvec_json(&kf.d));
+    let _ = writeln!(w, "    \"P\": {},", mat_json(&kf.p));
+    let _ = writeln!(w, "    \"L\": {},", mat_json(&kf.l));
+    let _ = writeln!(
+        w,
+        "    \"residual_normalized\": {},",
+        num(kf.riccati.residual_normalized)
+    );
+    let _ = writeln!(
+        w,
+        "    \"step\": {{\"x_hat\": {}, \"u\": {}, \"x_hat_next\": {}}}}},",
+        vec_json(&x_hat),
+        vec_json(&u),
+        vec_json(estimator.estimate())
     );
     let _ = writeln!(w, "  \"h\": {},", num(filter.h));
     let _ = writeln!(w, "  \"samples\": [");
