@@ -27,9 +27,20 @@ adaptive inverse (31): rho1 = s0b z + s2b x1',  v = clip((f_d - [s0a z - th3 |x1
 fixed inverse: (31) with the initial estimates;  clipped on-off: v = vMax if (f_d - f_meas) f_meas > 0 else 0
 constant: v = vConst
 </pre>
+<h2>Output feedback (feedback)</h2>
+<pre>
+fullState (default): the laws act on the inputs x[i], xd[i];  x_hat = x, xd_hat = xd
+kalman: x_hat' = A x_hat + b f_meas + L (y - C x_hat - d f_meas),  y = [a[1..N], x[1]]
+        L = P C^T R^-1,  A P + P A^T - P C^T R^-1 C P + e kfQ e^T = 0,  R = diag(kfRa.., kfRx)
+        (design model m, k, c; ground acceleration as white process noise on every floor)
+</pre>
+<p>The gain is designed at fmi2ExitInitializationMode. The filter is advanced exactly over each doStep
+with the measurements held (any communication step; the first step of a new size computes one matrix
+exponential); the estimate at a communication point comes from the measurements of the previous one.</p>
 <h2>Connections with IsolatedStructure</h2>
 <pre>
 plant.x[i] -> ctrl.x[i],  plant.xd[i] -> ctrl.xd[i],  plant.f -> ctrl.f_meas,  ctrl.v -> plant.v
+kalman: plant.a[i] -> ctrl.a[i],  plant.x[1] -> ctrl.x[1],  plant.f -> ctrl.f_meas (x[i>1], xd unused)
 ideal active: ctrl.f_d -> plant.f_act (damperModel = 0);  ideal semi-active: ctrl.f_sa -> plant.f_act
 </pre>
 "#;
