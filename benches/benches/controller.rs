@@ -1,36 +1,46 @@
-//! Controller doStep in process (N = 4): `MrDamperController::outputs` at a sample then
-//! `advance` over h = 1 ms, for each force law with the adaptive inverse, on inputs recorded from
-//! the plant's response to the band-limited random excitation. Target: <= 1 us per sample.
+//! Controller doStep in process: `MrDamperController::outputs` at a sample then `advance` over
+//! h = 1 ms, for each force law with the adaptive inverse, on inputs recorded from the plant's
+//! response to the band-limited random excitation; with the full state (N = 4, N = 10) and with
+//! the Kalman estimator (SPEC 7) in its place. Target: <= 1 us per sample.
 
-use benches::{controller, excitation, four_story, recorded_samples};
+use benches::{building, controller_with, excitation, recorded_samples_of};
 use criterion::{criterion_group, criterion_main, Criterion};
 use semiactive::controller::{ControllerOutputs, ForceLaw};
+use semiactive::kalman::Feedback;
 use semiactive::voltage::VoltageLaw;
 use std::hint::black_box;
 
 fn controller_step(c: &mut Criterion) {
-    let samples = recorded_samples(&excitation(20.0));
-    let mut g = c.benchmark_group("controller_step_n4");
-    for (name, law) in [
-        ("none", ForceLaw::None),
-        ("bilinear_hinf", ForceLaw::BilinearHinf),
-        ("lqr", ForceLaw::Lqr),
+    let ag = excitation(20.0);
+    for (n, feedback, group) in [
+        (4, Feedback::FullState, "controller_step_n4"),
+        (4, Feedback::Kalman, "controller_step_kalman_n4"),
+        (10, Feedback::FullState, "controller_step_n10"),
+        (10, Feedback::Kalman, "controller_step_kalman_n10"),
     ] {
-        let mut ctrl = controller(four_story(), law, VoltageLaw::AdaptiveInverse);
-        let mut out = ControllerOutputs::default();
-        let mut k = 0usize;
-        g.bench_function(format!("{name}+adaptive_inverse"), |b| {
-            b.iter(|| {
-                let s = &samples[k % samples.len()];
-                k += 1;
-                let u = s.inputs();
-                ctrl.outputs(&u, &mut out);
-                ctrl.advance(&u, out.v, 1e-3);
-                black_box(out.v)
-            })
-        });
+        let samples = recorded_samples_of(building(n), &ag);
+        let mut g = c.benchmark_group(group);
+        for (name, law) in [
+            ("none", ForceLaw::None),
+            ("bilinear_hinf", ForceLaw::BilinearHinf),
+            ("lqr", ForceLaw::Lqr),
+        ] {
+            let mut ctrl = controller_with(building(n), law, VoltageLaw::AdaptiveInverse, feedback);
+            let mut out = ControllerOutputs::default();
+            let mut k = 0usize;
+            g.bench_function(format!("{name}+adaptive_inverse"), |b| {
+                b.iter(|| {
+                    let s = &samples[k % samples.len()];
+                    k += 1;
+                    let u = s.inputs();
+                    ctrl.outputs(&u, &mut out);
+                    ctrl.advance(&u, out.v, 1e-3);
+                    black_box(out.v)
+                })
+            });
+        }
+        g.finish();
     }
-    g.finish();
 }
 
 criterion_group!(benches, controller_step);

@@ -5,6 +5,7 @@
 use semiactive::controller::{ControllerConfig, ControllerInputs, ForceLaw, MrDamperController};
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
+use semiactive::kalman::Feedback;
 use semiactive::plant::{
     IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
 };
@@ -81,15 +82,20 @@ pub fn damper(name: &str) -> Damper {
     }
 }
 
-/// The plant FMU's defaults (default tolerances) with `damper`.
+/// The plant FMU's defaults (default tolerances) with `damper`, four-story.
 pub fn plant(damper: Damper) -> IsolatedPlant {
+    plant_of(four_story(), damper)
+}
+
+/// The plant FMU's defaults (default tolerances) with `damper` on `building`.
+pub fn plant_of(building: ShearBuilding, damper: Damper) -> IsolatedPlant {
     let v_max = if matches!(damper, Damper::BoucWen(_)) {
         2.25
     } else {
         LuGreParams::V_MAX
     };
     IsolatedPlant::new(PlantConfig {
-        building: four_story(),
+        building,
         damper,
         isolation_locked: false,
         v_max,
@@ -105,9 +111,20 @@ pub fn controller(
     force_law: ForceLaw,
     voltage_law: VoltageLaw,
 ) -> MrDamperController {
+    controller_with(design_model, force_law, voltage_law, Feedback::FullState)
+}
+
+/// As [`controller`], with the states from `feedback`.
+pub fn controller_with(
+    design_model: ShearBuilding,
+    force_law: ForceLaw,
+    voltage_law: VoltageLaw,
+    feedback: Feedback,
+) -> MrDamperController {
     let mut cfg = ControllerConfig {
         design_model,
         force_law,
+        feedback,
         ..ControllerConfig::default()
     };
     cfg.voltage.law = voltage_law;
@@ -139,7 +156,12 @@ impl Sample {
 /// The four-story plant with the LuGre damper at 0.5 V under `ag`: its outputs x, xd, f at every
 /// communication point (what the controller sees in the study).
 pub fn recorded_samples(ag: &[f64]) -> Vec<Sample> {
-    let mut p = plant(damper("lugre"));
+    recorded_samples_of(four_story(), ag)
+}
+
+/// As [`recorded_samples`], for the plant on `building`.
+pub fn recorded_samples_of(building: ShearBuilding, ag: &[f64]) -> Vec<Sample> {
+    let mut p = plant_of(building, damper("lugre"));
     let n = p.stories();
     let mut out = PlantOutputs::zeros(n);
     let mut scratch = vec![0.0; p.dim()];
