@@ -48,10 +48,10 @@ use nalgebra::{DMatrix, DVector};
 /// Where the controller's states come from (the controller FMU's `feedback`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum Feedback {
-    /// The inputs x[i], xd[i] are the states (a full-state sensor).
+    /// The inputs `x[i]`, `xd[i]` are the states (a full-state sensor).
     #[default]
     FullState,
-    /// The states are estimated by the steady-state Kalman filter from a[i], x[1] and f_meas.
+    /// The states are estimated by the steady-state Kalman filter from `a[i]`, `x[1]` and f_meas.
     Kalman,
 }
 
@@ -83,7 +83,7 @@ impl Selector for Feedback {
 /// rounded up; `kfRa` = 1e-7 (m/s2)^2 s is an accelerometer's noise of 0.01 m/s2 (1 mg) RMS
 /// sampled at 1 kHz (sigma^2 dt); `kfRx` = 1e-13 m^2 s a displacement sensor's 10 um RMS at
 /// 1 kHz. Only the ratios matter for the gain. With the plant of tests/kalman.rs these are within
-/// a few percent of the smallest xd[1] error found for kfRa in 1e-9..1e-3 and kfRx in
+/// a few percent of the smallest `xd[1]` error found for kfRa in 1e-9..1e-3 and kfRx in
 /// 1e-15..1e-11.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct KalmanNoise {
@@ -91,7 +91,7 @@ pub struct KalmanNoise {
     pub q: f64,
     /// `kfRa` (> 0) [(m/s2)^2 s]: intensity of each acceleration sensor's noise.
     pub r_accel: f64,
-    /// `kfRx` (> 0) [m^2 s]: intensity of the x[1] sensor's noise.
+    /// `kfRx` (> 0) [m^2 s]: intensity of the `x[1]` sensor's noise.
     pub r_disp: f64,
 }
 
@@ -120,12 +120,12 @@ impl KalmanNoise {
 pub struct Sensors {
     /// Floors (0-based) whose absolute acceleration is measured, in the order of y.
     pub accelerations: Vec<usize>,
-    /// Whether x[1] (the damper displacement) is measured (last entry of y).
+    /// Whether `x[1]` (the damper displacement) is measured (last entry of y).
     pub displacement_x1: bool,
 }
 
 impl Sensors {
-    /// Every floor's absolute acceleration and x[1] (SPEC 7).
+    /// Every floor's absolute acceleration and `x[1]` (SPEC 7).
     pub fn full(stories: usize) -> Self {
         Sensors {
             accelerations: (0..stories).collect(),
@@ -141,7 +141,7 @@ impl Sensors {
         self.len() == 0
     }
 
-    /// "a[1], a[3], x[1]".
+    /// "`a[1]`, `a[3]`, `x[1]`".
     pub fn names(&self) -> String {
         let mut names: Vec<String> = self
             .accelerations
@@ -376,7 +376,7 @@ impl KalmanEstimator {
     }
 
     /// Advance x_hat over `h` with the measurements held: the damper force `f`, the absolute
-    /// accelerations `a` (one per floor) and the displacements `x` (x[1] is used).
+    /// accelerations `a` (one per floor) and the displacements `x` (`x[1]` is used).
     pub fn advance(&mut self, f: f64, a: &[f64], x: &[f64], h: f64) {
         if h.to_bits() != self.step.to_bits() {
             self.discretize(h);
