@@ -7,9 +7,9 @@
 //! held. Neither allocates (except the Kalman estimator's first step of a new step size).
 //!
 //! With [`Feedback::Kalman`] (SPEC 7) the states every law uses are the estimate x_hat(t_k) of
-//! [`crate::kalman`], propagated over \[t_(k-1), t_k\] with the measurements (a, `x[1]`, f_meas) set
-//! at t_(k-1); the measurements set at t_k enter at the next step, so f_d at t_k does not feed
-//! through from a or x.
+//! [`crate::kalman`], propagated over \[t_(k-1), t_k\] with the measurements (a, `x[1]`,
+//! f_meas) set at t_(k-1); the measurements set at t_k enter at the next step, so f_d at t_k
+//! does not feed through from a or x.
 
 use crate::choice::{Choice, Selector};
 use crate::design_model::DesignError;
