@@ -11,7 +11,10 @@ structure file alone (m, k, c) and SPEC 7:
     [[F, G_u], [0, 0]] h with F = A - L C, G_u = [b - L d, L] built from SciPy's L;
 (d) the separation principle: the closed loop of the plant with an ideal actuator, f = -K x_hat
     (LQG: the Rust LQR gain on the Rust estimate), and the estimator fed y = C x + d f has the
-    eigenvalues of A - b K together with those of A - L C (numpy, SciPy's L).
+    eigenvalues of A - b K together with those of A - L C (numpy, SciPy's L);
+(e) the packed controller FMU driven by fmpy with feedback = kalman, non-default noise
+    intensities and changing step sizes: x_hat, xd_hat at each point equal SciPy's filter fed the
+    measurements of the previous point (the timing of SPEC 7: no feedthrough).
 """
 
 import control
@@ -109,3 +112,54 @@ def test_lqg_closed_loop_poles_are_the_regulator_and_estimator_poles(case):
         assert abs(unmatched[j] - lam) <= 1e-6 * max(abs(lam), 1.0), (case["name"], lam)
         unmatched.pop(j)
     assert np.max(got.real) < 0
+
+
+@pytest.mark.parametrize("name,fmu", [("four_story_lab", "MRDamperController.fmu"),
+                                      ("ten_story_lab", "MRDamperController10.fmu")])
+def test_the_fmu_estimate_is_the_scipy_filter_advanced_over_each_step(name, fmu):
+    """fmpy drives the packed controller with feedback = kalman and changing step sizes; its
+    x_hat, xd_hat at every point equal SciPy's filter (L from solve_continuous_are, exact
+    zero-order-hold step by expm) fed the measurements of the previous point."""
+    from test_controller_fmu import REPO, Controller
+    m, k, c = load_structure(name)
+    n = len(m)
+    Minv = np.diag(1.0 / m)
+    A = np.block([[np.zeros((n, n)), np.eye(n)], [-Minv @ tridiag(k), -Minv @ tridiag(c)]])
+    b = np.zeros(2 * n)
+    b[n] = -1.0 / m[0]
+    e = np.concatenate([np.zeros(n), -np.ones(n)])
+    C = np.vstack([A[n:], np.eye(1, 2 * n)])
+    dd = np.zeros(n + 1)
+    dd[0] = -1.0 / m[0]
+    q, ra, rx = 2e-2, 1e-6, 1e-12                         # not the defaults: set through fmpy
+    r = np.array([ra] * n + [rx])
+    Cw = C / np.sqrt(r)[:, None]
+    P = sl.solve_continuous_are(A.T, Cw.T, q * np.outer(e, e), np.eye(n + 1))
+    L = P @ C.T / r
+    F, G = A - L @ C, np.column_stack([b - L @ dd, L])
+    nx, nu = G.shape
+    ctrl = Controller(REPO / "target/fmu" / fmu, {"feedback": 1, "forceLaw": 2,
+                                                  "kfQ": q, "kfRa": ra, "kfRx": rx})
+    rng = np.random.default_rng(3)
+    x_hat, t = np.zeros(nx), 0.0
+    worst = 0.0
+    try:
+        for step in range(60):
+            h = 1e-3 if step < 40 else 2.5e-4 * (1 + step % 3)   # the step size may change
+            f, a, x1 = 5 * rng.standard_normal(), rng.standard_normal(n), 1e-3 * rng.standard_normal()
+            values = {"f_meas": f, "x[1]": x1, **{f"a[{i + 1}]": a[i] for i in range(n)}}
+            ctrl.set(**values)
+            got = np.array(ctrl.get(*[f"x_hat[{i + 1}]" for i in range(n)],
+                                    *[f"xd_hat[{i + 1}]" for i in range(n)]))
+            worst = max(worst, np.linalg.norm(got - x_hat) / max(np.linalg.norm(x_hat), 1e-300))
+            assert np.all(np.isfinite(got))
+            ctrl.fmu.doStep(t, h)
+            t += h
+            M = np.zeros((nx + nu, nx + nu))
+            M[:nx, :nx], M[:nx, nx:] = F * h, G * h
+            E = sl.expm(M)
+            x_hat = E[:nx, :nx] @ x_hat + E[:nx, nx:] @ np.concatenate([[f], a, [x1]])
+    finally:
+        ctrl.close()
+    print(f"{name}: largest relative difference of x_hat from SciPy {worst:.1e}")
+    assert worst < 1e-8, worst
