@@ -357,6 +357,9 @@ pub fn parse_connection(s: &str) -> Result<(bool, Connection), String> {
 
 /// The plant-controller connections of SPEC section 4 for an N-story structure, with the
 /// controller's output `to_plant` ("v", or "f_d" / "f_sa" into `f_act` for the ideal cases).
+/// The controller gets the states x[i], xd[i] (full-state feedback), the measured force, and the
+/// absolute floor accelerations a[i] (what its Kalman filter reads with `feedback = kalman`,
+/// SPEC section 7), so either feedback runs on the same connections.
 pub fn standard_connections(n: usize, ideal: Option<&str>) -> (Vec<Connection>, Vec<Connection>) {
     let mut to_ctrl: Vec<Connection> = (1..=n)
         .flat_map(|i| {
@@ -367,6 +370,7 @@ pub fn standard_connections(n: usize, ideal: Option<&str>) -> (Vec<Connection>, 
         })
         .collect();
     to_ctrl.push(Connection::new("f", "f_meas"));
+    to_ctrl.extend((1..=n).map(|i| Connection::new(&format!("a[{i}]"), &format!("a[{i}]"))));
     let to_plant = match ideal {
         None => vec![Connection::new("v", "v")],
         Some(out) => vec![Connection::new(out, "f_act")],

@@ -5,6 +5,7 @@ use clap::{Args, Parser, Subcommand};
 use master::cosim::Value;
 use master::motion::{self, MotionRequest};
 use master::study::{available_threads, Case, StudyConfig};
+use semiactive::kalman::Feedback;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -85,6 +86,11 @@ struct FmuArgs {
     /// Plant parameter NAME=VALUE (repeatable), e.g. --param Fc=8
     #[arg(long = "param", value_name = "NAME=VALUE")]
     param: Vec<String>,
+    /// What the controller's laws act on: fullState (the plant's x[i], xd[i]) or kalman (the
+    /// steady-state Kalman filter's estimate from a[i], x[1] and f_meas); `study` also takes
+    /// both (each case with either, side by side) [default: the controller's own, fullState]
+    #[arg(long, value_name = "FEEDBACK")]
+    feedback: Option<String>,
 }
 
 impl FmuArgs {
@@ -111,8 +117,15 @@ impl FmuArgs {
         parse_assignments(&self.param)
     }
 
+    /// The `--ctrl` assignments, then `feedback` if `--feedback` names one.
     fn controller_parameters(&self) -> Result<Vec<(String, Value)>, String> {
-        parse_assignments(&self.ctrl)
+        let mut p = parse_assignments(&self.ctrl)?;
+        match self.feedback.as_deref() {
+            None => {}
+            Some("both") => return Err("--feedback both is for `cosim study` only".into()),
+            Some(name) => p.push(("feedback".into(), Value::Integer(feedback_index(name)?))),
+        }
+        Ok(p)
     }
 
     /// The study configuration on the ground motion `ag` at step `h`.
@@ -337,6 +350,19 @@ fn parse_assignments(list: &[String]) -> Result<Vec<(String, Value)>, String> {
         .collect()
 }
 
+/// The controller's `feedback` value of an item name (`fullState`, `kalman`).
+fn feedback_index(name: &str) -> Result<i32, String> {
+    use semiactive::choice::Selector;
+    Feedback::ITEMS
+        .iter()
+        .find(|c| c.name == name)
+        .map(|c| c.index)
+        .ok_or_else(|| {
+            let names: Vec<&str> = Feedback::ITEMS.iter().map(|c| c.name).collect();
+            format!("--feedback {name}: not one of {}", names.join(", "))
+        })
+}
+
 fn repo() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
 }
@@ -380,8 +406,32 @@ fn plant(a: PlantArgs) -> Result<(), String> {
 fn study(a: StudyArgs) -> Result<(), String> {
     let m = a.motion.load(None)?;
     let cases = Case::parse_letters(&a.cases)?;
+    if a.fmus.feedback.as_deref() == Some("both") {
+        let fmus = FmuArgs {
+            feedback: None,
+            ..a.fmus.clone()
+        };
+        let cfg = fmus.study_config(m.ag, a.motion.step)?;
+        let full = [(
+            "feedback".to_string(),
+            Value::Integer(feedback_index("fullState")?),
+        )];
+        let kalman = [(
+            "feedback".to_string(),
+            Value::Integer(feedback_index("kalman")?),
+        )];
+        return master::study::write_feedback_study(
+            &cfg,
+            &full,
+            &kalman,
+            &cases,
+            &m.name,
+            &a.out,
+            a.decimation,
+        );
+    }
     let cfg = a.fmus.study_config(m.ag, a.motion.step)?;
-    master::study::write_study(&cfg, &cases, &m.name, &a.out, a.decimation)
+    master::study::write_study(&cfg, &cases, &m.name, &a.out, a.decimation).map(|_| ())
 }
 
 fn run(a: RunArgs) -> Result<(), String> {

@@ -164,3 +164,79 @@ pub fn write_record_csv(path: &Path, rec: &Record, decimation: usize) -> Result<
     }
     w.flush().map_err(io)
 }
+
+/// The figures of the feedback comparison table: the top floor's RMS acceleration, the peak
+/// isolation-layer displacement and drift, the RMS force and the tracking error.
+fn feedback_figures(m: &Metrics) -> Vec<(String, f64)> {
+    let top = format!("rms_a{}", m.rms_accel.len());
+    m.figures()
+        .into_iter()
+        .filter(|(n, _)| {
+            *n == top
+                || ["peak_x1", "peak_drift", "rms_force", "tracking_error"].contains(&n.as_str())
+        })
+        .collect()
+}
+
+/// The cases run with both feedbacks, in `full`'s order, with their metrics.
+fn paired<'a>(
+    full: &'a [(Case, Metrics)],
+    kalman: &'a [(Case, Metrics)],
+) -> impl Iterator<Item = (Case, &'a Metrics, &'a Metrics)> {
+    full.iter()
+        .filter_map(|(c, f)| kalman.iter().find(|(k, _)| k == c).map(|(_, k)| (*c, f, k)))
+}
+
+/// Full-state against Kalman feedback, case by case: each figure with full-state feedback and
+/// its ratio kalman / full ("-" where the full-state figure is 0).
+pub fn feedback_table(full: &[(Case, Metrics)], kalman: &[(Case, Metrics)]) -> String {
+    let mut s = String::new();
+    let Some((_, first)) = full.first() else {
+        return s;
+    };
+    let _ = write!(s, "{:<47}", "case");
+    for (n, _) in feedback_figures(first) {
+        let short = n.replace("tracking_error", "track_err");
+        let _ = write!(s, "{:>11}{:>8}", short, "K/full");
+    }
+    s.push('\n');
+    for (case, f, k) in paired(full, kalman) {
+        let _ = write!(s, "({}) {:<43}", case.letter(), case.label());
+        for ((_, a), (_, b)) in feedback_figures(f).into_iter().zip(feedback_figures(k)) {
+            let _ = write!(s, "{:>11.3e}", a);
+            if a != 0.0 {
+                let _ = write!(s, "{:>8.3}", b / a);
+            } else {
+                let _ = write!(s, "{:>8}", "-");
+            }
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// Every figure of every case with both feedbacks: `case,label,metric,full_state,kalman,ratio`
+/// (ratio kalman / full_state, empty where full_state is 0).
+pub fn write_feedback_csv(
+    path: &Path,
+    full: &[(Case, Metrics)],
+    kalman: &[(Case, Metrics)],
+) -> Result<(), String> {
+    let mut s = String::from("case,label,metric,full_state,kalman,ratio\n");
+    for (case, f, k) in paired(full, kalman) {
+        for ((name, a), (_, b)) in f.figures().into_iter().zip(k.figures()) {
+            let r = if a != 0.0 {
+                format!("{}", b / a)
+            } else {
+                String::new()
+            };
+            let _ = writeln!(
+                s,
+                "{},\"{}\",{name},{a},{b},{r}",
+                case.letter(),
+                case.label()
+            );
+        }
+    }
+    std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}

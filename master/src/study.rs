@@ -351,14 +351,15 @@ pub fn run_cases_with<T: Send>(
 
 /// `cosim study`: run `cases` on all cores and write into `out` each case's trajectories
 /// (`case_X.csv`, also the rows before a failure), `metrics.csv`, `summary.json` and the figures;
-/// print the tables (absolute and as ratios to case (b)). An error names every failed case.
+/// print the tables (absolute and as ratios to case (b)); return the metrics of every case. An
+/// error names every failed case.
 pub fn write_study(
     cfg: &StudyConfig,
     cases: &[Case],
     motion_name: &str,
     out: &Path,
     decimation: usize,
-) -> Result<(), String> {
+) -> Result<Vec<(Case, Metrics)>, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let t0 = std::time::Instant::now();
     let results = run_cases_with(cfg, cases, available_threads(), run_case_keeping_partial);
@@ -413,8 +414,48 @@ pub fn write_study(
     );
     println!("{} cases in {elapsed:.2} s; metrics in {1}/metrics.csv and {1}/summary.json, trajectories in {1}/case_*.csv", ok.len(), out.display());
     if failed.is_empty() {
-        Ok(())
+        Ok(ok)
     } else {
         Err(failed.join("\n"))
     }
+}
+
+/// `cosim study --feedback both`: the study with the controller parameters `full` (full-state
+/// feedback) into `out`, then with `kalman` (the Kalman estimate) into `out/kalman`, each as
+/// [`write_study`] writes it; then the two side by side (printed, and `out/feedback_comparison.csv`).
+pub fn write_feedback_study(
+    cfg: &StudyConfig,
+    full: &[(String, Value)],
+    kalman: &[(String, Value)],
+    cases: &[Case],
+    motion_name: &str,
+    out: &Path,
+    decimation: usize,
+) -> Result<(), String> {
+    let with = |extra: &[(String, Value)]| {
+        let mut c = cfg.clone();
+        c.controller_parameters.extend_from_slice(extra);
+        c
+    };
+    println!("== Full-state feedback");
+    let by_full = write_study(&with(full), cases, motion_name, out, decimation)?;
+    // The ideal cases apply the actuator force f_act, which the plant's damper-force output f
+    // (the estimator's known input f_meas) does not contain: their estimate would miss the force
+    // that drives the building, so they run with full-state feedback only.
+    let with_damper: Vec<Case> = cases
+        .iter()
+        .copied()
+        .filter(|c| c.setup(cfg.v_max).ideal_output.is_none())
+        .collect();
+    println!("\n== Kalman-filter feedback (estimate from a[i], x[1] and f_meas; the ideal cases (i), (j) need the actuator force as a measurement and are left out)");
+    let by_kalman = write_study(
+        &with(kalman),
+        &with_damper,
+        motion_name,
+        &out.join("kalman"),
+        decimation,
+    )?;
+    println!("\nFull state against Kalman feedback:");
+    println!("{}", report::feedback_table(&by_full, &by_kalman));
+    report::write_feedback_csv(&out.join("feedback_comparison.csv"), &by_full, &by_kalman)
 }

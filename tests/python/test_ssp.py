@@ -201,7 +201,8 @@ def test_fmpy_reads_the_system(work):
     assert binding.source == "resources/case_d.ssv"
     got = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
     want = {(None, "ag", "plant", "ag"), ("ctrl", "v", "plant", "v"), ("plant", "f", "ctrl", "f_meas")}
-    want |= {("plant", f"{s}[{i}]", "ctrl", f"{s}[{i}]") for s in ("x", "xd") for i in range(1, 5)}
+    # x[i], xd[i] (full-state feedback) and a[i] (the Kalman filter's measurements, SPEC 7)
+    want |= {("plant", f"{s}[{i}]", "ctrl", f"{s}[{i}]") for s in ("x", "xd", "a") for i in range(1, 5)}
     assert got == want  # SPEC 4
 
 

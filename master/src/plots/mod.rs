@@ -9,6 +9,7 @@
 //! (colors, fonts, frames, axes, legends), and one file per figure.
 
 mod canvas;
+mod estimation;
 mod fig12;
 mod fig13;
 mod fig5;
@@ -17,6 +18,7 @@ mod fig9;
 mod style;
 
 pub use canvas::Canvas;
+pub use estimation::write_estimation_plot;
 
 use crate::cosim::Record;
 use crate::study::{Case, Metrics};

@@ -126,7 +126,8 @@ mod tests {
             sys.inputs,
             vec![("ag".to_string(), PLANT.to_string(), "ag".to_string())]
         );
-        assert_eq!(sys.connections.len(), 2 * 4 + 2);
+        // x[i], xd[i] and a[i] to the controller, f -> f_meas, v -> v
+        assert_eq!(sys.connections.len(), 3 * 4 + 2);
         assert_eq!(read_ssp(&out, "i").unwrap().ssd, SSD_IDEAL_ACTIVE);
         assert!(read_ssp(&out, "z").is_err() && read_ssp(&out, "resources/none.ssv").is_err());
         let h = 1e-3;
