@@ -9,6 +9,9 @@ use std::path::{Path, PathBuf};
 
 pub use project_data::repo_root;
 
+pub mod platform;
+pub use platform::{Platform, DARWIN64, LINUX64, PLATFORMS, WIN64};
+
 /// One FMU to pack.
 pub struct FmuSpec {
     /// File name without `.fmu`, also the name of the committed modelDescription copy.
@@ -161,19 +164,45 @@ impl FmuSpec {
             .join(format!("{}.xml", self.file_stem))
     }
 
-    /// Write `<out>/<file_stem>.fmu` with the shared library at `so_path`.
+    /// Write `<out>/<file_stem>.fmu` with the shared library at `so_path` as its only binary
+    /// (linux64).
     pub fn pack(&self, so_path: &Path, out_dir: &Path) -> Result<PathBuf, String> {
-        let binary = std::fs::read(so_path).map_err(|e| {
-            format!(
-                "cannot read {}: {e} (was the cdylib built?)",
-                so_path.display()
-            )
-        })?;
+        self.pack_binaries(&[(&LINUX64, so_path.to_path_buf())], out_dir)
+    }
+
+    /// Write `<out>/<file_stem>.fmu` with one shared library per platform:
+    /// `binaries/<folder>/<modelIdentifier>.<extension>`.
+    pub fn pack_binaries(
+        &self,
+        binaries: &[(&Platform, PathBuf)],
+        out_dir: &Path,
+    ) -> Result<PathBuf, String> {
+        let mut libraries = Vec::new();
+        for (platform, file) in binaries {
+            let bytes = std::fs::read(file).map_err(|e| {
+                format!(
+                    "cannot read {}: {e} (was the {} cdylib built?)",
+                    file.display(),
+                    platform.folder
+                )
+            })?;
+            let name = format!(
+                "binaries/{}/{}.{}",
+                platform.folder, self.info.model_identifier, platform.extension
+            );
+            libraries.push((name, bytes, 0o755));
+        }
         std::fs::create_dir_all(out_dir)
             .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
         let path = out_dir.join(format!("{}.fmu", self.file_stem));
-        let file = std::fs::File::create(&path)
-            .map_err(|e| format!("cannot create {}: {e}", path.display()))?;
+        // written beside and renamed over the old archive, so that a reader never sees half a file
+        let partial = out_dir.join(format!(
+            ".{}.fmu.{}.partial",
+            self.file_stem,
+            std::process::id()
+        ));
+        let file = std::fs::File::create(&partial)
+            .map_err(|e| format!("cannot create {}: {e}", partial.display()))?;
         let mut zip = zip::ZipWriter::new(file);
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated)
@@ -185,16 +214,12 @@ impl FmuSpec {
                 0o644,
             ),
             (
-                format!("binaries/linux64/{}.so", self.info.model_identifier),
-                binary,
-                0o755,
-            ),
-            (
                 "documentation/index.html".into(),
                 self.documentation.clone().into_bytes(),
                 0o644,
             ),
         ];
+        entries.splice(1..1, libraries);
         for (name, content) in &self.resources {
             entries.push((
                 format!("resources/{name}"),
@@ -210,40 +235,37 @@ impl FmuSpec {
         }
         zip.finish()
             .map_err(|e| format!("{}: {e}", path.display()))?;
+        std::fs::rename(&partial, &path).map_err(|e| {
+            format!(
+                "cannot rename {} to {}: {e}",
+                partial.display(),
+                path.display()
+            )
+        })?;
         Ok(path)
     }
 }
 
-/// Build the cdylibs of `specs` with cargo in `profile` and return the directory holding them.
+/// The cargo packages of `specs` (each once) and their `[lib] name`s, in the same order.
+pub fn packages_of(specs: &[FmuSpec]) -> Result<(Vec<&'static str>, Vec<String>), String> {
+    let mut models: Vec<&'static FmuModel> = specs.iter().map(|s| s.model).collect();
+    models.sort_unstable_by_key(|m| m.package);
+    models.dedup_by_key(|m| m.package);
+    let libs = models
+        .iter()
+        .map(|m| m.lib_name())
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((models.iter().map(|m| m.package).collect(), libs))
+}
+
+/// Build the cdylibs of `specs` for the host (linux64) with cargo in `profile` and return the
+/// directory holding them.
 pub fn build_libraries(profile: &str, specs: &[FmuSpec]) -> Result<PathBuf, String> {
-    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    let root = repo_root();
-    let mut args = vec![
-        "build",
-        // errors and warnings still show; the "Compiling"/"Finished" lines do not
-        "--quiet",
-        "--profile",
-        profile,
-        "--lib",
-    ];
-    let mut packages: Vec<&str> = specs.iter().map(|s| s.model.package).collect();
-    packages.sort_unstable();
-    packages.dedup();
-    for package in packages {
-        args.extend(["-p", package]);
-    }
-    let status = std::process::Command::new(cargo)
-        .current_dir(&root)
-        .args(args)
-        .status()
-        .map_err(|e| format!("cannot run cargo: {e}"))?;
-    if !status.success() {
-        return Err(format!(
-            "cargo build of the FMU libraries failed ({status})"
-        ));
-    }
-    let target = std::env::var_os("CARGO_TARGET_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root.join("target"));
-    Ok(target.join(if profile == "dev" { "debug" } else { profile }))
+    let (packages, libs) = packages_of(specs)?;
+    let files = LINUX64.build(profile, &packages, &libs)?;
+    Ok(files
+        .first()
+        .and_then(|f| f.parent())
+        .map(Path::to_path_buf)
+        .unwrap_or_else(|| platform::target_dir().join(profile)))
 }

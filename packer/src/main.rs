@@ -1,7 +1,9 @@
-//! `pack`: build the FMU libraries and write the .fmu archives (default: target/fmu/).
+//! `pack`: build the FMU libraries for every platform and write the .fmu archives (default:
+//! target/fmu/). A platform whose tool chain is missing is left out with a warning, except in CI
+//! (`CI=true`), where that is an error.
 
 use clap::Parser;
-use packer::{build_libraries, shipped_fmus, CONTROLLER, PLANT};
+use packer::{packages_of, shipped_fmus, Platform, CONTROLLER, PLANT, PLATFORMS};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -17,9 +19,19 @@ struct Args {
     /// Also pack a plant and a controller FMU for this structure file (TOML with name, description, m, k, c)
     #[arg(long, value_name = "FILE")]
     structure: Vec<PathBuf>,
+    /// Build and pack only these platforms (linux64, win64, darwin64; repeatable) [default: all]
+    #[arg(long, value_name = "FOLDER", value_parser = parse_platform)]
+    platform: Vec<&'static Platform>,
     /// Rewrite the committed copies in modelDescription/ instead of checking them
     #[arg(long)]
     update_descriptions: bool,
+}
+
+fn parse_platform(folder: &str) -> Result<&'static Platform, String> {
+    Platform::by_folder(folder).ok_or_else(|| {
+        let names: Vec<&str> = PLATFORMS.iter().map(|p| p.folder).collect();
+        format!("unknown platform {folder:?} (one of {})", names.join(", "))
+    })
 }
 
 fn main() -> ExitCode {
@@ -58,11 +70,46 @@ fn run(args: Args) -> Result<(), String> {
             eprintln!("pack: warning: {} is stale; run `cargo run -p packer -- --update-descriptions` and commit it", path.display());
         }
     }
-    let lib_dir = build_libraries(&args.profile, &specs)?;
+    let chosen: Vec<&'static Platform> = if args.platform.is_empty() {
+        PLATFORMS.to_vec()
+    } else {
+        PLATFORMS
+            .iter()
+            .copied()
+            .filter(|p| args.platform.iter().any(|q| std::ptr::eq(*p, *q)))
+            .collect()
+    };
+    let (packages, libs) = packages_of(&specs)?;
+    // per platform, the library file of each package (in the order of `packages`)
+    let mut built: Vec<(&'static Platform, Vec<std::path::PathBuf>)> = Vec::new();
+    for platform in chosen {
+        if let Some(missing) = platform.missing_tools() {
+            if project_data::in_ci() {
+                return Err(format!("{missing} (in CI every platform must be built)"));
+            }
+            eprintln!(
+                "pack: warning: packing without {} binaries: {missing}",
+                platform.folder
+            );
+            continue;
+        }
+        built.push((platform, platform.build(&args.profile, &packages, &libs)?));
+    }
+    if built.is_empty() {
+        return Err("no platform could be built".into());
+    }
+    let folders: Vec<&str> = built.iter().map(|(p, _)| p.folder).collect();
     for spec in &specs {
-        let so = lib_dir.join(format!("lib{}.so", spec.model.lib_name()?));
-        let path = spec.pack(&so, &out)?;
-        println!("packed {}", path.display());
+        let k = packages
+            .iter()
+            .position(|p| *p == spec.model.package)
+            .expect("packages_of lists every spec's package");
+        let binaries: Vec<(&Platform, std::path::PathBuf)> = built
+            .iter()
+            .map(|(p, files)| (*p, files[k].clone()))
+            .collect();
+        let path = spec.pack_binaries(&binaries, &out)?;
+        println!("packed {} ({})", path.display(), folders.join(", "));
     }
     Ok(())
 }
