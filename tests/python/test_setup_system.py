@@ -2,8 +2,10 @@
 when no file that bindgen (clang-sys, runtime loading) would load is present.
 
 The script searches $SETUP_SYSTEM_ROOT/usr/lib*... instead of the real /usr/lib*; a fake
-`llvm-config`, `id` and `apt-get` on PATH keep the real machine out of it: llvm-config points into
-the fake root, id says root, and apt-get only records what it was asked to install.
+`llvm-config`, `id`, `apt-get` and `rustup` on PATH keep the real machine out of it: llvm-config
+points into the fake root, id says root, apt-get only records what it was asked to install, and
+rustup lists $FAKE_RUSTUP_TARGETS (default: the three the packer needs) as installed and records
+what it was asked to add.
 """
 import os
 import subprocess
@@ -24,9 +26,13 @@ def make_layout(root: Path, files: dict[str, bytes]):
         p.write_bytes(content)
 
 
-def run(tmp_path: Path, files: dict[str, bytes], *args, env_extra=None):
+RUST_TARGETS = ["x86_64-pc-windows-gnu", "x86_64-apple-darwin", "aarch64-apple-darwin"]
+
+
+def run(tmp_path: Path, files: dict[str, bytes], *args, env_extra=None, rustup_log=None):
     """Run the script (with `args`) against a fresh fake root holding `files`; return the
-    completed process and the `apt-get install ...` lines it asked for."""
+    completed process and the `apt-get install ...` lines it asked for (and, with `rustup_log`
+    a list, append the `rustup target add ...` lines to it)."""
     here = Path(tempfile.mkdtemp(dir=tmp_path))
     root = here / "root"
     root.mkdir()
@@ -34,10 +40,14 @@ def run(tmp_path: Path, files: dict[str, bytes], *args, env_extra=None):
     fakebin = here / "bin"
     fakebin.mkdir()
     apt_log = here / "apt-get.log"
+    rustup_calls = here / "rustup.log"
     scripts = {
         "llvm-config": f'#!/bin/sh\necho "{root}/usr/lib/llvm-14"\n',
         "id": "#!/bin/sh\necho 0\n",
         "apt-get": f'#!/bin/sh\necho "$*" >> "{apt_log}"\n',
+        "rustup": ('#!/bin/sh\nif [ "$2" = list ]; then\n'
+                   '  for t in ${FAKE_RUSTUP_TARGETS-' + " ".join(RUST_TARGETS) + '}; do echo "$t"; done\n'
+                   f'else echo "$*" >> "{rustup_calls}"; fi\n'),
     }
     for name, text in scripts.items():
         (fakebin / name).write_text(text)
@@ -50,6 +60,8 @@ def run(tmp_path: Path, files: dict[str, bytes], *args, env_extra=None):
     r = subprocess.run(["bash", str(SCRIPT), *args], env=env, capture_output=True, text=True,
                        timeout=60)
     installs = apt_log.read_text().splitlines() if apt_log.exists() else []
+    if rustup_log is not None and rustup_calls.exists():
+        rustup_log.extend(rustup_calls.read_text().splitlines())
     return r, [line for line in installs if line.startswith("install")]
 
 
@@ -118,6 +130,20 @@ def test_libclang_path_is_the_only_place_searched_when_set(tmp_path):
 def test_the_tests_also_need_valgrind_and_the_main_job_does_not(tmp_path):
     r, _ = run(tmp_path, CPP_ONLY, "--check", "test")
     names = [line.split()[1] for line in r.stdout.splitlines()]
-    assert names == ["libclang-dev", "python3-venv", "valgrind"], r.stdout
+    assert names == ["libclang-dev", "python3-venv", "valgrind", "gcc-mingw-w64-x86-64", "wine64",
+                     *RUST_TARGETS], r.stdout
     r, _ = run(tmp_path, CPP_ONLY, "--check", "run")
     assert "valgrind" not in r.stdout
+
+
+def test_a_missing_rust_target_is_reported_and_added_with_rustup(tmp_path):
+    env = {"FAKE_RUSTUP_TARGETS": "x86_64-unknown-linux-gnu x86_64-apple-darwin"}
+    files = {"usr/lib/llvm-14/lib/libclang-14.so": ELF64}
+    r, _ = run(tmp_path, files, "--check", "run", env_extra=env)
+    assert r.returncode == 1
+    assert "missing: x86_64-pc-windows-gnu (rustup target: the win64 FMU binaries)" in r.stdout, r.stdout
+    assert "present: x86_64-apple-darwin (rustup target)" in r.stdout, r.stdout
+    calls = []
+    r, _ = run(tmp_path, files, "run", env_extra=env, rustup_log=calls)
+    assert calls == ["target add x86_64-pc-windows-gnu aarch64-apple-darwin"], (calls, r.stderr)
+    assert "adding the Rust targets x86_64-pc-windows-gnu aarch64-apple-darwin" in r.stderr
