@@ -264,8 +264,8 @@ fn run_build(cmd: &mut Command, folder: &str) -> Result<(), String> {
     eprint!("{kept}");
     if sdk_notes > 0 {
         eprintln!(
-            "pack: note: {folder}: built without a macOS SDK (rustc warned {sdk_notes} times); \
-             the libraries link only libSystem, from zig's stubs"
+            "pack: note: {folder}: built without a macOS SDK (rustc's warnings about it left out); \
+             the libraries link only macOS's /usr/lib system libraries, through zig's stubs"
         );
     }
     if out.status.success() {
