@@ -4,6 +4,7 @@
 //! isolation-layer states beside the estimates.
 
 use crate::cosim::{standard_connections, ClosedLoop, Fmu, Measurement, Value};
+use crate::study::rms;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::path::Path;
@@ -16,10 +17,6 @@ pub struct EstimationRun {
     pub x1_hat: Vec<f64>,
     pub xd1: Vec<f64>,
     pub xd1_hat: Vec<f64>,
-}
-
-fn rms(x: &[f64]) -> f64 {
-    (x.iter().map(|v| v * v).sum::<f64>() / x.len().max(1) as f64).sqrt()
 }
 
 impl EstimationRun {

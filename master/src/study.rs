@@ -159,7 +159,8 @@ pub struct Metrics {
     pub dissipative_share: f64,
 }
 
-fn rms(x: &[f64]) -> f64 {
+/// Root mean square; 0 for an empty slice.
+pub(crate) fn rms(x: &[f64]) -> f64 {
     if x.is_empty() {
         return 0.0;
     }
