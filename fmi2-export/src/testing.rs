@@ -256,6 +256,8 @@ impl<M: Model> TestInstance<M> {
 
     /// `state` serialized: fmi2SerializedFMUstateSize, then fmi2SerializeFMUstate (both asserted
     /// OK).
+    // A test harness over an opaque handle from `get_fmu_state`, like fmi2FreeFMUstate's callers.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&self, state: fmi2FMUstate) -> Vec<fmi2Byte> {
         let mut size = 0;
         assert_eq!(

@@ -152,7 +152,7 @@ impl GroundMotion {
         };
         let npts = field("NPTS")?;
         let dt = field("DT")?;
-        if !(dt > 0.0) || npts < 1.0 || npts.fract() != 0.0 {
+        if dt.is_nan() || dt <= 0.0 || npts < 1.0 || npts.fract() != 0.0 {
             return Err(format!(
                 "{name}: line 4: NPTS = {npts} and DT = {dt} must be a positive count and step"
             ));
@@ -219,7 +219,7 @@ impl GroundMotion {
             ));
         }
         let dt = t[1] - t[0];
-        if !(dt > 0.0) {
+        if dt.is_nan() || dt <= 0.0 {
             return Err(format!(
                 "{name}: time must increase (t = {} then {})",
                 t[0], t[1]

@@ -189,11 +189,11 @@ impl Dopri5 {
             if last {
                 h = remaining;
             }
-            for s in 1..7 {
+            for (s, a_s) in A.iter().enumerate().skip(1) {
                 for i in 0..n {
                     let mut acc = 0.0;
-                    for (j, kj) in self.k[..s].iter().enumerate() {
-                        acc += A[s][j] * kj[i];
+                    for (a_sj, kj) in a_s.iter().zip(&self.k[..s]) {
+                        acc += a_sj * kj[i];
                     }
                     self.y_stage[i] = y[i] + h * acc;
                 }

@@ -119,9 +119,9 @@ fn run(
     let mut p = IsolatedPlant::new(cfg).unwrap();
     let mut out = PlantOutputs::zeros(p.stories());
     let mut scratch = vec![0.0; p.dim()];
-    for k in 0..ag.len() - 1 {
+    for (k, &a) in ag[..ag.len() - 1].iter().enumerate() {
         let u = PlantInputs {
-            ag: ag_scale * ag[k],
+            ag: ag_scale * a,
             v: voltage(k, LuGreParams::V_MAX),
             f_act: 0.0,
         };
@@ -184,9 +184,9 @@ fn energy_balance(damper: Damper) -> (f64, f64) {
     let e0 = p.structural_energy();
     let sub = 10;
     let dt = 1e-3 / sub as f64;
-    for k in 0..ag.len() - 1 {
+    for (k, &a) in ag[..ag.len() - 1].iter().enumerate() {
         let u = PlantInputs {
-            ag: ag[k],
+            ag: a,
             v: voltage(k, 1.0),
             f_act: 0.0,
         };
