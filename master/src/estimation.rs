@@ -1,6 +1,6 @@
 //! The controller's Kalman estimate checked in closed loop (SPEC section 7): the packed plant and
-//! controller FMUs with `feedback = kalman`, the SPEC 4 connections (the controller gets a[i],
-//! x[1] and f_meas), optionally with Gaussian sensor noise on every measurement, and the true
+//! controller FMUs with `feedback = kalman`, the SPEC 4 connections (the controller gets a\[i\],
+//! x\[1\] and f_meas), optionally with Gaussian sensor noise on every measurement, and the true
 //! isolation-layer states beside the estimates.
 
 use crate::cosim::{standard_connections, ClosedLoop, Fmu, Measurement, Value};
@@ -20,7 +20,7 @@ pub struct EstimationRun {
 }
 
 impl EstimationRun {
-    /// RMS(estimate - true) / RMS(true) of x[1] and xd[1] over the points with t >= `from`.
+    /// RMS(estimate - true) / RMS(true) of x\[1\] and xd\[1\] over the points with t >= `from`.
     pub fn relative_errors(&self, from: f64) -> (f64, f64) {
         let k0 = self
             .t

@@ -32,7 +32,7 @@ const JUDGE_TOL: f64 = 1e-7;
 pub struct FitRequest {
     pub record: PathBuf,
     pub layout: CsvLayout,
-    /// `vMax` of the fitted sets [V]; `None`: the record's largest voltage.
+    /// `vMax` of the fitted sets \[V\]; `None`: the record's largest voltage.
     pub v_max: Option<f64>,
     pub options: FitOptions,
     pub out: PathBuf,

@@ -72,7 +72,7 @@ fn short_name(name: &str) -> String {
 }
 
 /// A table of `rows` with the figures `columns` (in that order), in the units of
-/// [`display_unit`] with fixed decimals per column (3; forces 0-2 by their size), or with
+/// `display_unit` with fixed decimals per column (3; forces 0-2 by their size), or with
 /// `ratio` each divided by `base`'s figure (3 decimals, "-" where the base's is 0).
 pub fn format_table(rows: &[Row], columns: &[String], base: Option<&Row>, ratio: bool) -> String {
     let cell = |r: &Row, name: &str| -> Option<f64> {

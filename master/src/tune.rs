@@ -21,7 +21,7 @@ pub struct TuneGrid {
     pub r_force: Vec<f64>,
     /// RMS of the random excitation, one motion each [m/s2].
     pub rms: Vec<f64>,
-    /// Duration of the random excitation [s].
+    /// Duration of the random excitation \[s\].
     pub duration: f64,
 }
 

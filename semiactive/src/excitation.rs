@@ -9,7 +9,7 @@ use rand_chacha::ChaCha8Rng;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BandLimitedRandom {
     pub seed: u64,
-    /// Highest frequency [Hz]; components are spread evenly over (0, f_max].
+    /// Highest frequency \[Hz\]; components are spread evenly over (0, f_max].
     pub f_max: f64,
     /// RMS of the acceleration over the record [m/s2].
     pub rms: f64,
@@ -80,7 +80,7 @@ pub const G: f64 = 9.80665;
 #[derive(Clone, Debug, PartialEq)]
 pub struct GroundMotion {
     pub name: String,
-    /// Sample step [s].
+    /// Sample step \[s\].
     pub dt: f64,
     /// Acceleration [m/s2] at t = 0, dt, 2 dt, ...
     pub samples: Vec<f64>,
@@ -179,7 +179,7 @@ impl GroundMotion {
         })
     }
 
-    /// A two-column CSV (time [s], acceleration in `unit`), comma or whitespace separated, an
+    /// A two-column CSV (time \[s\], acceleration in `unit`), comma or whitespace separated, an
     /// optional header line, uniformly sampled from t = 0. Errors name the line.
     pub fn from_csv(name: &str, text: &str, unit: AccelUnit) -> Result<GroundMotion, String> {
         let mut t = Vec::new();

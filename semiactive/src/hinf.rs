@@ -35,7 +35,7 @@
 //!
 //! which exists iff gamma > gamma_min = || C_eps (sI - A)^-1 b1 ||_inf, C_eps = [C11; sqrt(eps) I].
 //! eps = `epsRel` * ||C11^T C11||_2; with the realization above ||C11^T C11||_2 = 1, so eps =
-//! `epsRel` (default 1e-6): it weights the states x [m], x' [m/s] by 1e-6 against the filtered
+//! `epsRel` (default 1e-6): it weights the states x \[m\], x' [m/s] by 1e-6 against the filtered
 //! accelerations [m/s^2] -- enough to make (25) strict and P positive definite, far too small to
 //! shape the design. gamma = `gammaFactor` * gamma_min (default factor 1.2) unless `gamma` > 0 is
 //! given.
@@ -87,7 +87,7 @@ pub struct HinfWeights {
     /// `m0`: the nonlinear-weight constant of eqs. (29)-(30) (>= 0) [s^4/m^2, since C11 x_s is
     /// a filtered acceleration]. 0 gives the plain bilinear law c_d = -(1/rho^2) b2^T P x_s.
     pub m0: f64,
-    /// `wc`: cutoff of the low-pass weight W1 [Hz] (> 0). Default 20 Hz (paper IV.D).
+    /// `wc`: cutoff of the low-pass weight W1 \[Hz\] (> 0). Default 20 Hz (paper IV.D).
     pub wc_hz: f64,
     /// `gammaFactor`: gamma = gammaFactor * gamma_min when `gamma` is 0 (> 1). Default 1.2.
     pub gamma_factor: f64,
@@ -139,7 +139,7 @@ impl HinfWeights {
 pub struct GeneralizedPlant {
     /// Number of stories N.
     pub stories: usize,
-    /// Mass of floor 1 [kg] (enters b_p2 and b_f).
+    /// Mass of floor 1 \[kg\] (enters b_p2 and b_f).
     pub m1: f64,
     /// 1-based floor numbers whose absolute accelerations form y_p: 2..N, or `[1]` for N = 1.
     pub weighted_floors: Vec<usize>,
@@ -349,7 +349,7 @@ impl HinfDesign {
         BilinearHinfLaw::new(&self.plant, &self.p, self.weights.rho, self.weights.m0)
     }
 
-    /// The exact discrete W1 update for sample step `h` [s].
+    /// The exact discrete W1 update for sample step `h` \[s\].
     pub fn weight_filter(&self, h: f64) -> Result<WeightFilter, InvalidParameter> {
         WeightFilter::new(&self.plant, h)
     }
@@ -361,7 +361,7 @@ impl HinfDesign {
 pub struct ForceScale {
     /// The controller's model of the damper (its initial estimates).
     pub damper: LuGreParams,
-    /// The largest command voltage [V].
+    /// The largest command voltage \[V\].
     pub v_max: f64,
     /// Two-sided intensity of the ground acceleration as white noise [(m/s2)^2 s] (the Kalman
     /// design's `kfQ`: one design excitation for both).
@@ -387,10 +387,10 @@ pub struct DesignLevel {
     pub c_target: f64,
     /// rho = sqrt(rms_cd_unit_rho / c_target) [m/(kg s)].
     pub rho: f64,
-    /// RMS of the law's f_d along that response with that rho [N] (for comparison with the
+    /// RMS of the law's f_d along that response with that rho \[N\] (for comparison with the
     /// damper's force).
     pub rms_fd: f64,
-    /// RMS of the damper's steady-sliding force at vMax along that response (eq. 8) [N].
+    /// RMS of the damper's steady-sliding force at vMax along that response (eq. 8) \[N\].
     pub rms_force_at_v_max: f64,
 }
 
@@ -518,7 +518,7 @@ impl HinfDesign {
 pub struct DesiredDamping {
     /// Desired damping coefficient c_d [N s/m].
     pub c_d: f64,
-    /// Desired force f_d [N].
+    /// Desired force f_d \[N\].
     pub f_d: f64,
 }
 
@@ -624,7 +624,7 @@ pub struct WeightFilter {
     c_p: Vec<f64>,
     decay: f64,
     wc_rad_s: f64,
-    /// Sample step [s].
+    /// Sample step \[s\].
     pub h: f64,
 }
 

@@ -13,7 +13,7 @@ use crate::structure::ShearBuilding;
 
 /// Default relative tolerance of the integrator. With [`DEFAULT_ABS_TOL`] the outputs agree with
 /// an rtol-1e-10 SciPy reference to about 1e-7 relative RMS on the random 0-20 Hz excitation
-/// (tests/python/test_plant_fmu.py; 1e-9/1e-9 reached only 2e-6 on x[1] with the LuGre damper).
+/// (tests/python/test_plant_fmu.py; 1e-9/1e-9 reached only 2e-6 on x\[1\] with the LuGre damper).
 pub const DEFAULT_REL_TOL: f64 = 1e-10;
 /// Default absolute tolerance, multiplied by each state's typical magnitude.
 pub const DEFAULT_ABS_TOL: f64 = 1e-10;
@@ -23,7 +23,7 @@ pub struct PlantConfig {
     pub building: ShearBuilding,
     pub damper: Damper,
     pub isolation_locked: bool,
-    /// Largest voltage the damper's driver applies [V]; v is clipped to [0, vMax].
+    /// Largest voltage the damper's driver applies \[V\]; v is clipped to [0, vMax].
     pub v_max: f64,
     pub rel_tol: f64,
     pub abs_tol: f64,
@@ -52,9 +52,9 @@ impl PlantConfig {
 pub struct PlantInputs {
     /// Ground acceleration [m/s2].
     pub ag: f64,
-    /// Damper voltage command [V] (clipped to [0, vMax] by the plant).
+    /// Damper voltage command \[V\] (clipped to [0, vMax] by the plant).
     pub v: f64,
-    /// Ideal actuator force [N], same sign convention as the damper force.
+    /// Ideal actuator force \[N\], same sign convention as the damper force.
     pub f_act: f64,
 }
 
@@ -209,7 +209,7 @@ impl IsolatedPlant {
         self.y.len()
     }
 
-    /// Kinetic plus strain energy of the building in relative coordinates [J].
+    /// Kinetic plus strain energy of the building in relative coordinates \[J\].
     pub fn structural_energy(&self) -> f64 {
         let n = self.stories();
         let b = &self.config.building;
@@ -222,7 +222,7 @@ impl IsolatedPlant {
         e
     }
 
-    /// Instantaneous powers at the current state with `inputs` held [W]:
+    /// Instantaneous powers at the current state with `inputs` held \[W\]:
     /// (ground input -x'^T M 1 ag, structural damping x'^T C x', damper + actuator f_total x'_1).
     pub fn powers(&self, inputs: &PlantInputs, scratch: &mut [f64]) -> (f64, f64, f64) {
         let n = self.stories();

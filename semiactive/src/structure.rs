@@ -44,11 +44,11 @@ pub const FOUR_STORY_LAB_TOML: &str = include_str!("../../structures/four_story_
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct ShearBuilding {
-    /// Floor masses [kg], floor 1 first.
+    /// Floor masses \[kg\], floor 1 first.
     pub m: Vec<f64>,
-    /// Story stiffnesses [N/m]; k[0] is the isolation layer.
+    /// Story stiffnesses [N/m]; k\[0\] is the isolation layer.
     pub k: Vec<f64>,
-    /// Story damping [N s/m]; c[0] is the isolation layer.
+    /// Story damping [N s/m]; c\[0\] is the isolation layer.
     pub c: Vec<f64>,
 }
 
@@ -291,7 +291,7 @@ impl ShearBuilding {
         Self::tridiagonal(&self.c)
     }
 
-    /// Undamped natural frequencies [Hz], ascending: eigenvalues of M^-1/2 K M^-1/2.
+    /// Undamped natural frequencies \[Hz\], ascending: eigenvalues of M^-1/2 K M^-1/2.
     pub fn modal_frequencies_hz(&self) -> Vec<f64> {
         let k = self.stiffness_matrix();
         let n = self.stories();

@@ -63,7 +63,7 @@ pub(super) fn estimation(
     Ok(())
 }
 
-/// Write [`estimation`]'s figure of `run` into `path`.
+/// Write `estimation`'s figure of `run` into `path`.
 pub fn write_estimation_plot(
     path: &Path,
     title: &str,

@@ -101,7 +101,7 @@ fn fit_figure(path: &Path, record_name: &str, s: &FitSummary) -> DrawResult {
     Ok(())
 }
 
-/// Write [`fit_figure`] of `summary` into `path`.
+/// Write `fit_figure` of `summary` into `path`.
 pub fn write_fit_plot(path: &Path, record_name: &str, summary: &FitSummary) -> Result<(), String> {
     fonts()?;
     if let Some(d) = path.parent() {

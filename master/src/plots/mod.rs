@@ -35,9 +35,9 @@ type DrawResult<T = ()> = Result<T, Box<dyn Error>>;
 type Area<'a> = DrawingArea<Canvas<'a>, Shift>;
 type Chart<'a, 'b> = ChartContext<'a, Canvas<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-/// Image size of every figure [px].
+/// Image size of every figure \[px\].
 pub const SIZE: (u32, u32) = (1200, 800);
-/// Length of the time window of the force-tracking and hysteresis figures [s].
+/// Length of the time window of the force-tracking and hysteresis figures \[s\].
 pub const WINDOW: f64 = 5.0;
 
 /// The font family asked for (every family is drawn with the embedded DejaVu Sans).
@@ -152,7 +152,7 @@ fn benchmark_style(key: &str) -> (Case, bool) {
 /// The benchmark's PNG figures into `out_dir` (the files written); a figure whose cases are not
 /// all present is skipped:
 /// - `fig13_rms_acceleration.png`: RMS absolute acceleration per floor, every case;
-/// - `fig8_force_velocity.png`: f_d against xd[1] for LQG (clipped-optimal) and the bilinear
+/// - `fig8_force_velocity.png`: f_d against xd\[1\] for LQG (clipped-optimal) and the bilinear
 ///   H-infinity law with full state and with the Kalman estimate;
 /// - `fig9_force_tracking.png`: f_d and f against time for the same three cases.
 pub fn write_benchmark_plots(

@@ -83,7 +83,7 @@ impl BoucWenParams {
         eta: 190.0,
     };
 
-    /// The largest voltage of Spencer's tests [V].
+    /// The largest voltage of Spencer's tests \[V\].
     pub const V_MAX: f64 = 2.25;
 
     pub fn validate(&self) -> Result<(), InvalidParameter> {

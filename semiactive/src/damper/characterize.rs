@@ -7,7 +7,7 @@
 //!   [`BoucWenSpace`]). First a search: Nelder-Mead (the `argmin` crate) from several starts,
 //!   the first Spencer's published set scaled to the record's force, the others drawn around it
 //!   from a seeded ChaCha8 generator, each on every [`FitOptions::search_decimation`]-th sample;
-//!   then a polish of the best by Levenberg-Marquardt on every sample ([`levenberg_marquardt`]).
+//!   then a polish of the best by Levenberg-Marquardt on every sample (`levenberg_marquardt`).
 //!   The record's force offset (e.g. a damper's accumulator) is the model's own k1 (x - x0),
 //!   fitted as the constant -k1 x0 (x0 = -offset / k1).
 //!
@@ -40,7 +40,7 @@ pub struct FitOptions {
     pub starts: usize,
     /// Seed of the other starts.
     pub seed: u64,
-    /// Voltage saturation of the models (the FMU's `vMax`) [V].
+    /// Voltage saturation of the models (the FMU's `vMax`) \[V\].
     pub v_max: f64,
     /// Nelder-Mead iterations per start in the search.
     pub search_iters: u64,
@@ -611,7 +611,7 @@ pub fn fit_bouc_wen(
 #[derive(Clone, Copy, Debug)]
 pub struct LuGreModelFit {
     pub params: LuGreParams,
-    /// RMS of the least-squares residual over the fitted samples [N].
+    /// RMS of the least-squares residual over the fitted samples \[N\].
     pub rms_residual: f64,
     /// Every parameter came out > 0 (else the non-positive ones were set to 1e-9 of a scale).
     pub valid: bool,

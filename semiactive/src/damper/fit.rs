@@ -18,23 +18,23 @@ use nalgebra::{DMatrix, DVector};
 /// A measured (or generated) damper record, SI units, uniformly or non-uniformly sampled.
 #[derive(Clone, Debug, Default)]
 pub struct DamperRecord {
-    /// Time [s].
+    /// Time \[s\].
     pub t: Vec<f64>,
-    /// Piston displacement [m].
+    /// Piston displacement \[m\].
     pub x: Vec<f64>,
     /// Piston velocity [m/s].
     pub xd: Vec<f64>,
-    /// Voltage command [V].
+    /// Voltage command \[V\].
     pub v: Vec<f64>,
-    /// Measured force [N].
+    /// Measured force \[N\].
     pub f: Vec<f64>,
 }
 
 /// Fewest samples [`DamperRecord::check`] accepts.
 pub const MIN_SAMPLES: usize = 100;
-/// Upper end of the voltage range of an MR damper driver [V].
+/// Upper end of the voltage range of an MR damper driver \[V\].
 pub const V_RANGE_MAX: f64 = 10.0;
-/// How far outside [0, V_RANGE_MAX] a voltage sample may lie [V] (the NEES record's driver
+/// How far outside [0, V_RANGE_MAX] a voltage sample may lie \[V\] (the NEES record's driver
 /// overshoots to -0.43 V and 2.69 V when it switches between 0 and 2.25 V).
 pub const V_TOLERANCE: f64 = 0.5;
 
@@ -68,7 +68,7 @@ impl LengthUnit {
     }
 }
 
-/// Which CSV columns hold time [s], displacement, velocity, voltage [V] and force [N], and the
+/// Which CSV columns hold time \[s\], displacement, velocity, voltage \[V\] and force \[N\], and the
 /// units of displacement and velocity.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CsvLayout {
@@ -82,7 +82,7 @@ pub struct CsvLayout {
 }
 
 impl CsvLayout {
-    /// The NEES record's columns: t, D [cm], V [cm/s], Y [V], F [N].
+    /// The NEES record's columns: t, D \[cm\], V [cm/s], Y \[V\], F \[N\].
     pub fn nees() -> CsvLayout {
         CsvLayout {
             t: "t".into(),
@@ -116,8 +116,8 @@ impl DamperRecord {
         self.t.is_empty()
     }
 
-    /// The NEES record `ranran_50_converted.csv`: a header row, then columns t [s], A, D [cm],
-    /// Y [V], fs, V [cm/s], F [N] with a trailing comma. Converted to SI (cm -> m).
+    /// The NEES record `ranran_50_converted.csv`: a header row, then columns t \[s\], A, D \[cm\],
+    /// Y \[V\], fs, V [cm/s], F \[N\] with a trailing comma. Converted to SI (cm -> m).
     pub fn parse_nees_csv(text: &str) -> Result<DamperRecord, String> {
         DamperRecord::read_csv(text, &CsvLayout::nees())
     }
@@ -335,9 +335,9 @@ pub fn simulate(
 #[derive(Clone, Copy, Debug)]
 pub struct LuGreFit {
     pub params: LuGreParams,
-    /// Constant force offset added to the model force [N] (0 when not fitted).
+    /// Constant force offset added to the model force \[N\] (0 when not fitted).
     pub offset: f64,
-    /// RMS of the residual F - f_model over the fitted record [N].
+    /// RMS of the residual F - f_model over the fitted record \[N\].
     pub rms_residual: f64,
 }
 
@@ -462,11 +462,11 @@ fn linear_part(rec: &DamperRecord, v: &[f64], a0: f64, with_offset: bool) -> (Ve
 pub struct ForceError {
     /// RMS(f_model - F) / RMS(F).
     pub nrmse: f64,
-    /// RMS(f_model - F) [N].
+    /// RMS(f_model - F) \[N\].
     pub rms: f64,
-    /// max |f_model - F| [N].
+    /// max |f_model - F| \[N\].
     pub peak: f64,
-    /// max |F| [N].
+    /// max |F| \[N\].
     pub peak_measured: f64,
 }
 

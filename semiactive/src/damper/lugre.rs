@@ -19,7 +19,7 @@ pub struct LuGreParams {
     pub sigma2a: f64,
     /// Voltage-dependent viscous damping [N s/(m V)].
     pub sigma2b: f64,
-    /// Coulomb friction force at 0 V [N].
+    /// Coulomb friction force at 0 V \[N\].
     pub fc: f64,
 }
 
@@ -44,7 +44,7 @@ impl LuGreParams {
         fc: 7.20,
     };
 
-    /// The largest voltage of the paper's Fig. 5 [V].
+    /// The largest voltage of the paper's Fig. 5 \[V\].
     pub const V_MAX: f64 = 1.25;
 
     pub fn validate(&self) -> Result<(), InvalidParameter> {

@@ -90,7 +90,7 @@ impl DamperState {
 pub enum Damper {
     /// No damper: f = 0.
     None,
-    /// Modified LuGre model, paper eqs. (5)-(6); state [z].
+    /// Modified LuGre model, paper eqs. (5)-(6); state \[z\].
     LuGre(LuGreParams),
     /// Spencer et al. (1997) phenomenological Bouc-Wen model; state [y, z, u].
     BoucWen(BoucWenParams),
