@@ -79,6 +79,7 @@ impl MotionArgs {
             }
         }
         let source = MotionSource::of(&self.motion);
+        motion::check_duration(source, self.duration())?;
         if !source.is_built_in() {
             let given = [
                 ("--duration", self.duration.is_some()),

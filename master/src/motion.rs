@@ -163,6 +163,16 @@ impl<'a> MotionSource<'a> {
     }
 }
 
+/// Refuse a built-in excitation that would give no motion (a Kanai-Tajimi excitation of 4 s or
+/// less: the check the GroundMotion FMU makes too, in `semiactive`).
+pub fn check_duration(source: MotionSource, duration: f64) -> Result<(), String> {
+    match source {
+        MotionSource::KanaiTajimi => KanaiTajimi::check_duration(duration)
+            .map_err(|e| format!("--motion kanai-tajimi --duration {duration}: {e}")),
+        _ => Ok(()),
+    }
+}
+
 /// The `--motion` names besides files, for help texts and messages.
 pub fn motion_names() -> Vec<&'static str> {
     ["random", "kanai-tajimi"]
@@ -239,6 +249,7 @@ fn record(
 pub fn load(req: &MotionRequest, repo: &Path) -> Result<Motion, String> {
     let s = req.time_scale;
     let source = MotionSource::of(req.motion);
+    check_duration(source, req.duration)?;
     let built_in_dt = req.h / s;
     let (title, about, record_dt, record_duration, record_pga, ag) = match source {
         MotionSource::Random => {

@@ -378,6 +378,24 @@ fn options_of_the_built_in_excitations_and_of_csv_files_are_refused_with_a_recor
     let (code, _, err) = cosim(&["run", "--motion", f, "--unit", "furlong", "--out", out]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("--unit furlong"), "{err}");
+    // A Kanai-Tajimi excitation of 4 s or less has no strong part (2 s ramps): it would be all
+    // zeros. Refused, with the GroundMotion FMU's words (semiactive's one check).
+    for command in ["run", "study", "sweep"] {
+        let (code, _, err) = cosim(&[
+            command,
+            "--motion",
+            "kanai-tajimi",
+            "--duration",
+            "4",
+            "--out",
+            out,
+        ]);
+        assert_eq!(code, 2, "{command}: {err}");
+        assert!(
+            err.contains("--motion kanai-tajimi --duration 4: the Kanai-Tajimi excitation needs duration > 4 s (2 s ramps in and out), got 4 s"),
+            "{command}: {err}"
+        );
+    }
 }
 
 /// Each option of each command and how it takes effect: used by the run (what it sets), or

@@ -325,6 +325,19 @@ impl Default for KanaiTajimi {
 }
 
 impl KanaiTajimi {
+    /// Its RMS is set over the strong part between the 2 s ramps, so a duration of 4 s or less
+    /// has none and would give no motion at all: refused (the GroundMotion FMU and the master's
+    /// `--motion kanai-tajimi` both ask here).
+    pub fn check_duration(duration: f64) -> Result<(), String> {
+        if duration > 4.0 {
+            Ok(())
+        } else {
+            Err(format!(
+                "the Kanai-Tajimi excitation needs duration > 4 s (2 s ramps in and out), got {duration} s"
+            ))
+        }
+    }
+
     pub fn samples(&self) -> Vec<f64> {
         let n = (self.duration / self.dt).round() as usize + 1;
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);

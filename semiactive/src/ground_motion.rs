@@ -72,21 +72,18 @@ pub fn samples(spec: &MotionSpec, record: Option<&str>) -> Result<Vec<f64>, Stri
             ..Default::default()
         }
         .samples(),
-        // Its RMS is set over the strong part between the 2 s ramps: none, no motion.
-        MotionKind::KanaiTajimi if spec.duration <= 4.0 => {
-            return Err(format!(
-                "motion = 1 (kanaiTajimi) needs duration > 4 s (2 s ramps in and out), got {} s",
-                spec.duration
-            ))
+        MotionKind::KanaiTajimi => {
+            KanaiTajimi::check_duration(spec.duration)
+                .map_err(|e| format!("motion = 1 (kanaiTajimi): {e}"))?;
+            KanaiTajimi {
+                seed: spec.seed,
+                rms: spec.rms,
+                duration: spec.duration,
+                dt: built_in_dt,
+                ..Default::default()
+            }
+            .samples()
         }
-        MotionKind::KanaiTajimi => KanaiTajimi {
-            seed: spec.seed,
-            rms: spec.rms,
-            duration: spec.duration,
-            dt: built_in_dt,
-            ..Default::default()
-        }
-        .samples(),
         MotionKind::Record => {
             let text = record.ok_or("motion = 2 (record) needs resources/ground_motion.csv")?;
             GroundMotion::from_csv("ground_motion.csv", text, AccelUnit::MetersPerSecond2)?
