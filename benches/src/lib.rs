@@ -13,30 +13,15 @@ use semiactive::structure::{ShearBuilding, StructureFile};
 use semiactive::voltage::VoltageLaw;
 use std::path::PathBuf;
 
-/// The repository root (benches run with the package directory as working directory).
-pub fn repo() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .parent()
-        .unwrap()
-        .to_path_buf()
-}
-
-/// The packed FMUs of `cargo run --release -p packer` (in target/fmu, or in $BENCH_FMU_DIR: copy
-/// them there to keep a concurrent packer run from replacing them during the benchmarks), or a
-/// panic that says how to build them.
+/// The packed FMUs of `cargo run --release -p packer` (in `project_data::fmu_dir()`, or in
+/// $BENCH_FMU_DIR: copy them there to keep a concurrent packer run from replacing them during the
+/// benchmarks), or a panic that says how to build them.
 pub fn fmus() -> (PathBuf, PathBuf) {
-    let dir =
-        std::env::var_os("BENCH_FMU_DIR").map_or_else(|| repo().join("target/fmu"), PathBuf::from);
-    let p = dir.join("IsolatedStructure.fmu");
-    let c = dir.join("MRDamperController.fmu");
-    for f in [&p, &c] {
-        assert!(
-            f.is_file(),
-            "{} is missing: run `cargo run --release -p packer` first",
-            f.display()
-        );
-    }
-    (p, c)
+    let dir = std::env::var_os("BENCH_FMU_DIR").map_or_else(project_data::fmu_dir, PathBuf::from);
+    (
+        project_data::packed_fmu_in(&dir, "IsolatedStructure"),
+        project_data::packed_fmu_in(&dir, "MRDamperController"),
+    )
 }
 
 /// The built-in band-limited random ground acceleration (0-20 Hz, 0.5 m/s2 RMS, seed 1) over

@@ -557,5 +557,5 @@ pub fn write_benchmark(
 
 /// Where `cosim` finds the packed FMUs of a benchmark by default.
 pub fn default_fmu_dir(repo: &Path) -> PathBuf {
-    repo.join("target/fmu")
+    repo.join(project_data::FMU_DIR)
 }

@@ -176,15 +176,24 @@ fn require_in(
     }
 }
 
+/// Where `cargo run --release -p packer` writes the packed FMUs, relative to the repository root
+/// (the one spelling of it: [`fmu_dir`], the packer's default, `cosim`'s and the benches').
+pub const FMU_DIR: &str = "target/fmu";
+
 /// Where `cargo run --release -p packer` writes the packed FMUs.
 pub fn fmu_dir() -> PathBuf {
-    repo_root().join("target/fmu")
+    repo_root().join(FMU_DIR)
 }
 
 /// The packed `<name>.fmu` in [`fmu_dir`]; panics, saying how to make it, if it is missing (the
 /// FMUs are built by the project, so a missing one is never a skip).
 pub fn packed_fmu(name: &str) -> PathBuf {
-    let p = fmu_dir().join(format!("{name}.fmu"));
+    packed_fmu_in(&fmu_dir(), name)
+}
+
+/// [`packed_fmu`] in `dir` (a copy of [`fmu_dir`], such as the benches' `$BENCH_FMU_DIR`).
+pub fn packed_fmu_in(dir: &Path, name: &str) -> PathBuf {
+    let p = dir.join(format!("{name}.fmu"));
     assert!(
         p.exists(),
         "{} is missing: run `cargo run --release -p packer` first",
