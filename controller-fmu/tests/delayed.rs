@@ -3,7 +3,6 @@
 //! with its own previous command as the identifier's voltage it equals the feedthrough controller
 //! told that voltage through v_meas; no output depends on an input; doStep does not allocate.
 
-use fmi2_export::testing::TestInstance;
 use fmi2_export::types::*;
 use fmi2_export::Causality;
 use mr_damper_controller::*;
@@ -11,29 +10,11 @@ use mr_damper_controller::*;
 #[global_allocator]
 static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
 
-type Ctrl = TestInstance<MrDamperControllerFmu>;
+mod support;
+use support::{delayed, Ctrl};
 
 const H: f64 = 1e-3;
 const STEPS: usize = 400;
-
-/// A resources folder of the delayed four-story controller, as the packer writes it.
-fn delayed_resources(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("delayed-ctrl-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    std::fs::copy(
-        root.join("structures/four_story_lab.toml"),
-        dir.join(STRUCTURE_RESOURCE),
-    )
-    .unwrap();
-    std::fs::write(dir.join(DELAY_RESOURCE), DELAY_RESOURCE_TEXT).unwrap();
-    dir
-}
-
-fn delayed(name: &str) -> Ctrl {
-    let dir = delayed_resources(name);
-    Ctrl::try_instantiate(name, Some(&dir), &Ctrl::guid(Some(&dir))).expect("instantiate")
-}
 
 /// Value references of x, xd, a (4 each), f_meas, v_meas.
 fn input_vrs(c: &Ctrl) -> [u32; 14] {

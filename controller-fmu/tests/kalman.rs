@@ -3,7 +3,6 @@
 //! correction with each point's measurements after it, the estimate of the plant's state, FMU
 //! state round trip and allocation-free steps.
 
-use fmi2_export::testing::TestInstance;
 use fmi2_export::types::*;
 use mr_damper_controller::*;
 use semiactive::damper::Damper;
@@ -14,26 +13,8 @@ use semiactive::structure::StructureFile;
 #[global_allocator]
 static GLOBAL: fmi2_export::testing::CountingAllocator = fmi2_export::testing::CountingAllocator;
 
-type Ctrl = TestInstance<MrDamperControllerFmu>;
-
-/// Value references of x[1..4], xd[1..4], a[1..4], f_meas, in that order.
-fn input_vrs(c: &Ctrl) -> [u32; 13] {
-    let mut v = [0; 13];
-    for i in 0..4 {
-        v[i] = c.vr(&format!("x[{}]", i + 1));
-        v[4 + i] = c.vr(&format!("xd[{}]", i + 1));
-        v[8 + i] = c.vr(&format!("a[{}]", i + 1));
-    }
-    v[12] = c.vr("f_meas");
-    v
-}
-
-fn set_all(c: &Ctrl, vrs: &[u32; 13], vals: &[f64; 13]) {
-    assert_eq!(
-        unsafe { fmi2SetReal(c.c, vrs.as_ptr(), 13, vals.as_ptr()) },
-        fmi2OK
-    );
-}
+mod support;
+use support::{input_vrs, set_all, Ctrl};
 
 /// A smooth, made-up measurement for sample k (no allocation).
 fn sample(k: usize) -> [f64; 13] {

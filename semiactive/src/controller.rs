@@ -16,7 +16,9 @@ use crate::choice::{Choice, Selector};
 use crate::design_model::DesignError;
 use crate::hinf::{BilinearHinfLaw, DesiredDamping, HinfDesign, HinfWeights, WeightFilter};
 use crate::identification::{IdentifierConfig, NUM_PARAMS};
-use crate::kalman::{CurrentEstimator, Feedback, KalmanDesign, KalmanNoise, Sensors};
+use crate::kalman::{
+    CurrentEstimator, Feedback, KalmanDesign, KalmanNoise, Sensors, StatePredictor,
+};
 use crate::lqr::{LqrDesign, LqrLaw, LqrWeights};
 use crate::params::InvalidParameter;
 use crate::structure::ShearBuilding;
@@ -77,6 +79,9 @@ pub struct ControllerConfig {
     pub feedback: Feedback,
     /// Noise intensities of the Kalman design (validated whatever the feedback).
     pub kalman: KalmanNoise,
+    /// The delayed controller's compensation: [`MrDamperController::advance`] also predicts the
+    /// states at t_k + h, which [`MrDamperController::predicted_states`] gives.
+    pub delay_compensation: bool,
 }
 
 impl Default for ControllerConfig {
@@ -91,6 +96,7 @@ impl Default for ControllerConfig {
             use_measured_voltage: false,
             feedback: Feedback::FullState,
             kalman: KalmanNoise::default(),
+            delay_compensation: false,
         }
     }
 }
@@ -204,6 +210,9 @@ pub struct MrDamperController {
     v_prev: f64,
     /// The Kalman estimator (with [`Feedback::Kalman`]).
     estimator: Option<CurrentEstimator>,
+    /// The state prediction of the delay compensation with full-state feedback (with Kalman
+    /// feedback the estimator's x(k+1|k) is the prediction).
+    predictor: Option<StatePredictor>,
 }
 
 impl MrDamperController {
@@ -248,6 +257,8 @@ impl MrDamperController {
                 Some(d.current_estimator())
             }
         };
+        let predictor = (config.delay_compensation && estimator.is_none())
+            .then(|| StatePredictor::new(&config.design_model));
         Ok(MrDamperController {
             config,
             summary,
@@ -255,6 +266,7 @@ impl MrDamperController {
             voltage,
             v_prev: 0.0,
             estimator,
+            predictor,
         })
     }
 
@@ -323,6 +335,35 @@ impl MrDamperController {
     /// [`MrDamperController::measure`] of the same inputs).
     pub fn outputs(&self, u: &ControllerInputs, out: &mut ControllerOutputs) {
         let (x, xd) = self.states(u);
+        self.outputs_at(x, xd, u, out);
+    }
+
+    /// The delay compensation's states (None without it): after [`MrDamperController::advance`]
+    /// from t_k, the design model's state predicted at t_k + h from the states at t_k (the inputs,
+    /// or x(k|k)) with the damper force held at f_meas(t_k) and the ground acceleration at its
+    /// expectation 0: with Kalman feedback the estimator's x(k+1|k), with full state the same
+    /// sampled model ([`StatePredictor`]).
+    pub fn predicted_states(&self) -> Option<(&[f64], &[f64])> {
+        if !self.config.delay_compensation {
+            return None;
+        }
+        let n = self.stories();
+        match (&self.estimator, &self.predictor) {
+            (Some(e), _) => Some(e.estimate().split_at(n)),
+            (None, Some(p)) => Some(p.predicted().split_at(n)),
+            (None, None) => None,
+        }
+    }
+
+    /// All outputs with the laws acting on the states (x, xd) (the inputs' own, the estimate, or
+    /// [`MrDamperController::predicted_states`]); f_meas and v_meas are taken from `u`.
+    pub fn outputs_at(
+        &self,
+        x: &[f64],
+        xd: &[f64],
+        u: &ControllerInputs,
+        out: &mut ControllerOutputs,
+    ) {
         let DesiredDamping { c_d, f_d } = self.desired(x, xd);
         let xd1 = xd[0];
         let v_act = self.v_acting(u);
@@ -343,17 +384,26 @@ impl MrDamperController {
         out.fc_hat = p.fc;
     }
 
+    /// Get ready for a step of size `h` (designs the Kalman filter for a new step size): the only
+    /// part of [`MrDamperController::advance`] that can fail, so that a caller can learn of the
+    /// failure before changing anything. Changes nothing on failure.
+    pub fn prepare(&mut self, h: f64) -> Result<(), String> {
+        match &mut self.estimator {
+            Some(e) => e.prepare(h),
+            None => Ok(()),
+        }
+    }
+
     /// Advance the internal state over `h` with the inputs held. `v_command` is the v output at
     /// this sample (what the plant applies over the step). Fails only for a step size the
     /// Kalman filter cannot be sampled with (then nothing has changed but the estimate's
-    /// correction with this sample).
+    /// correction with this sample). With the delay compensation it then predicts the states at
+    /// t_k + h ([`MrDamperController::predicted_states`]).
     pub fn advance(&mut self, u: &ControllerInputs, v_command: f64, h: f64) -> Result<(), String> {
         self.measure(u);
         let v_act = self.v_acting(u);
         // The filter for this step size first (it alone can fail); the laws use x(k|k) of t_k.
-        if let Some(e) = &mut self.estimator {
-            e.prepare(h)?;
-        }
+        self.prepare(h)?;
         let (x, xd) = match &self.estimator {
             None => (u.x, u.xd),
             Some(e) => e.estimate().split_at(e.stories()),
@@ -366,6 +416,9 @@ impl MrDamperController {
         // Last: the laws above used x(k|k); the prediction x(k+1|k) holds f_meas over the step.
         if let Some(e) = &mut self.estimator {
             e.predict(u.f_meas);
+        }
+        if let Some(p) = &mut self.predictor {
+            p.predict(u.x, u.xd, u.f_meas, h);
         }
         self.v_prev = v_command;
         Ok(())

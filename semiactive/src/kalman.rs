@@ -221,8 +221,7 @@ impl KalmanDesign {
         }
         let a = state_matrix(building);
         let m1 = building.m[0];
-        let mut b = DVector::zeros(2 * n);
-        b[n] = -1.0 / m1;
+        let b = force_input(building);
         let e = DVector::from_fn(2 * n, |i, _| if i < n { 0.0 } else { -1.0 });
         let p = sensors.len();
         let mut c = DMatrix::zeros(p, 2 * n);
@@ -471,12 +470,7 @@ impl KalmanDesign {
     pub fn sampled(&self, h: f64) -> Result<SampledKalmanDesign, DesignError> {
         positive("communication step", h)?;
         let (nx, p) = (self.a.nrows(), self.sensors.len());
-        let mut zoh = DMatrix::zeros(nx + 1, nx + 1);
-        zoh.view_mut((0, 0), (nx, nx)).copy_from(&(&self.a * h));
-        zoh.view_mut((0, nx), (nx, 1)).copy_from(&(&self.b * h));
-        let zoh = zoh.exp();
-        let phi = zoh.view((0, 0), (nx, nx)).into_owned();
-        let gamma = zoh.view((0, nx), (nx, 1)).column(0).into_owned();
+        let (phi, gamma) = zero_order_hold(&self.a, &self.b, h);
         // Van Loan: exp([[-A, Q_c], [0, A^T]] h) = [[., F12], [0, F22]], Q_d = F22^T F12.
         let mut vl = DMatrix::zeros(2 * nx, 2 * nx);
         vl.view_mut((0, 0), (nx, nx)).copy_from(&(-&self.a * h));
@@ -540,6 +534,80 @@ impl KalmanDesign {
             measured: false,
             innovation: DVector::zeros(p),
         }
+    }
+}
+
+/// b (2N) of the design model's damper force input: the force acts on floor 1 with G = -1
+/// (x_p' = A x_p + b f).
+pub fn force_input(building: &ShearBuilding) -> DVector<f64> {
+    let n = building.stories();
+    let mut b = DVector::zeros(2 * n);
+    b[n] = -1.0 / building.m[0];
+    b
+}
+
+/// The model x' = A x + b f sampled over `h` with f held (zero-order hold): Phi = exp(A h),
+/// gamma = int_0^h exp(A s) ds b, from one exponential of [[A, b], [0, 0]] h (allocates).
+pub fn zero_order_hold(a: &DMatrix<f64>, b: &DVector<f64>, h: f64) -> (DMatrix<f64>, DVector<f64>) {
+    let nx = a.nrows();
+    let mut zoh = DMatrix::zeros(nx + 1, nx + 1);
+    zoh.view_mut((0, 0), (nx, nx)).copy_from(&(a * h));
+    zoh.view_mut((0, nx), (nx, 1)).copy_from(&(b * h));
+    let zoh = zoh.exp();
+    let phi = zoh.view((0, 0), (nx, nx)).into_owned();
+    let gamma = zoh.view((0, nx), (nx, 1)).column(0).into_owned();
+    (phi, gamma)
+}
+
+/// The one-step state prediction of the delayed controller's compensation with full-state
+/// feedback: x_p(k+1) = Phi x_p(k) + gamma f_k, the design model sampled with the step h
+/// ([`zero_order_hold`], the sampled Kalman filter's Phi and gamma), the damper force held at its
+/// sample and the ground acceleration at its expectation 0. Sampled when a step size is first
+/// seen or changes by more than [`SAME_STEP`] (allocates once), allocation-free otherwise.
+#[derive(Clone, Debug)]
+pub struct StatePredictor {
+    a: DMatrix<f64>,
+    b: DVector<f64>,
+    /// The step Phi and gamma are for (NaN: none yet).
+    h: f64,
+    phi: DMatrix<f64>,
+    gamma: DVector<f64>,
+    now: DVector<f64>,
+    predicted: DVector<f64>,
+}
+
+impl StatePredictor {
+    /// For a validated design model.
+    pub fn new(building: &ShearBuilding) -> Self {
+        let nx = 2 * building.stories();
+        StatePredictor {
+            a: state_matrix(building),
+            b: force_input(building),
+            h: f64::NAN,
+            phi: DMatrix::zeros(nx, nx),
+            gamma: DVector::zeros(nx),
+            now: DVector::zeros(nx),
+            predicted: DVector::zeros(nx),
+        }
+    }
+
+    /// The prediction over `h` of the state (x, xd) with the force `f` held; read it with
+    /// [`StatePredictor::predicted`].
+    pub fn predict(&mut self, x: &[f64], xd: &[f64], f: f64, h: f64) {
+        if !((self.h - h).abs() <= SAME_STEP * self.h) {
+            (self.phi, self.gamma) = zero_order_hold(&self.a, &self.b, h);
+            self.h = h;
+        }
+        let n = x.len();
+        self.now.as_mut_slice()[..n].copy_from_slice(x);
+        self.now.as_mut_slice()[n..].copy_from_slice(xd);
+        self.predicted.gemv(1.0, &self.phi, &self.now, 0.0);
+        self.predicted.axpy(f, &self.gamma, 1.0);
+    }
+
+    /// The last prediction [x; xd] (2N; zeros before any).
+    pub fn predicted(&self) -> &[f64] {
+        self.predicted.as_slice()
     }
 }
 

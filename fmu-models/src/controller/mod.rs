@@ -136,6 +136,9 @@ impl MrDamperControllerFmu {
                 r_disp: v[l.kf_rx],
                 q_force: v[l.kf_qf],
             },
+            // No delay to compensate with direct feedthrough.
+            delay_compensation: self.timing == Timing::OneSampleDelay
+                && v[l.delay_compensation] != 0.0,
         };
         Ok(config)
     }
@@ -154,6 +157,38 @@ impl MrDamperControllerFmu {
     fn write_outputs(&self, c: &MrDamperController, values: &mut Values) {
         let mut o = ControllerOutputs::default();
         c.outputs(&self.inputs(values), &mut o);
+        self.store(&o, values);
+        let l = &self.layout;
+        match c.estimate() {
+            Some(e) => {
+                let (x, xd) = e.split_at(l.x_hat.len());
+                values[l.x_hat].copy_from_slice(x);
+                values[l.xd_hat].copy_from_slice(xd);
+            }
+            None => {
+                for i in 0..l.x_hat.len() {
+                    values[l.x_hat.vr(i)] = values[l.x.vr(i)];
+                    values[l.xd_hat.vr(i)] = values[l.xd.vr(i)];
+                }
+            }
+        }
+    }
+
+    /// The delay compensation's outputs after `advance` from t_k: the laws on the states
+    /// predicted at t_k+1 (x_hat, xd_hat), with f_meas and v_meas of t_k. Nothing without it.
+    fn write_predicted_outputs(&self, c: &MrDamperController, values: &mut Values) {
+        let Some((x, xd)) = c.predicted_states() else {
+            return;
+        };
+        let mut o = ControllerOutputs::default();
+        c.outputs_at(x, xd, &self.inputs(values), &mut o);
+        self.store(&o, values);
+        values[self.layout.x_hat].copy_from_slice(x);
+        values[self.layout.xd_hat].copy_from_slice(xd);
+    }
+
+    /// The outputs but x_hat, xd_hat.
+    fn store(&self, o: &ControllerOutputs, values: &mut Values) {
         let l = &self.layout;
         for (vr, x) in [
             (l.v, o.v),
@@ -172,19 +207,6 @@ impl MrDamperControllerFmu {
             values[vr] = x;
         }
         values[l.theta].copy_from_slice(&o.theta);
-        match c.estimate() {
-            Some(e) => {
-                let (x, xd) = e.split_at(l.x_hat.len());
-                values[l.x_hat].copy_from_slice(x);
-                values[l.xd_hat].copy_from_slice(xd);
-            }
-            None => {
-                for i in 0..l.x_hat.len() {
-                    values[l.x_hat.vr(i)] = values[l.x.vr(i)];
-                    values[l.xd_hat.vr(i)] = values[l.xd.vr(i)];
-                }
-            }
-        }
     }
 }
 
@@ -250,16 +272,23 @@ impl Model for MrDamperControllerFmu {
         // read (OUTPUTS_DEPEND_ON_INPUTS), from the inputs the master sets there.
         // Delayed: v is the command computed in the previous step, the one acting over this step
         // (so the identifier sees the voltage applied); the law at t from the inputs held is
-        // written now and read at t + h.
+        // written now and read at t + h; with delayCompensation, after the advance, on the
+        // states predicted at t + h. A step it cannot take leaves the outputs of t (Discard).
         let v = values[self.layout.v];
         if self.timing == Timing::OneSampleDelay {
             c.measure(&self.inputs(values));
-            self.write_outputs(c, values);
+            if let Err(why) = c.prepare(h) {
+                return StepOutcome::Discard(why);
+            }
+            if !c.config().delay_compensation {
+                self.write_outputs(c, values);
+            }
         }
-        match c.advance(&self.inputs(values), v, h) {
-            Ok(()) => StepOutcome::Done,
-            Err(why) => StepOutcome::Discard(why),
+        if let Err(why) = c.advance(&self.inputs(values), v, h) {
+            return StepOutcome::Discard(why);
         }
+        self.write_predicted_outputs(c, values);
+        StepOutcome::Done
     }
 
     fn save_state(&self, c: &MrDamperController, out: &mut Vec<f64>) {

@@ -141,6 +141,9 @@ layout! {
             t.output(&format!("xd_hat[{i}]"), Some("m/s"), &t.inputs(), &format!("Velocity of floor {i} the laws act on: the Kalman estimate, or xd[{i}] with fullState"))
         }),
         kf_qf: Vr = t.parameter("kfQf", Some("N2.s"), KalmanNoise::default().q_force, NON_NEGATIVE, "Kalman design: intensity of the error of the measured force held over a step, as white process noise on the force input (default: the force of the LuGre damper moves within a 1 ms step by 0.16-0.75 N RMS, sigma^2 h rounded up); 0: the force is exact"),
+        // Issue 14, after every variable above so that no value reference moves; in both timings'
+        // tables (one table, only ModelStructure differs), read only by the delayed one.
+        delay_compensation: Vr = t.boolean_parameter("delayCompensation", false, "Delayed controller (MRDamperControllerDelayed) only, no effect with direct feedthrough: compensate the one-sample delay by a one-step state prediction. The outputs published at t_k+1 act on the design model's state predicted at t_k+1 from the states at t_k (x, xd, or the Kalman estimate x(k|k), which then gives x(k+1|k)), sampled over the step with the damper force held at f_meas(t_k) and the ground acceleration at its expectation 0; x_hat, xd_hat are that prediction; the voltage law and identifier outputs use f_meas(t_k)"),
     }
 }
 
