@@ -1,7 +1,8 @@
 //! Every packed FMU carries a binary per platform (linux64, win64, darwin64 as a universal
 //! x86_64 + arm64 Mach-O), each of the right format and architecture, exporting exactly the 34
-//! FMI 2.0 Co-Simulation functions, named as the model's own library, and depending on nothing
-//! beyond the operating system. The list of functions is the standard's (fmi2Functions.h), written
+//! FMI 2.0 Co-Simulation functions, named as the model's own library (on macOS the install name
+//! `@rpath/<modelIdentifier>.dylib`, the file as shipped), and depending on nothing beyond the
+//! operating system. The list of functions is the standard's (fmi2Functions.h), written
 //! out here, not taken from the export layer.
 //!
 //! In CI a missing platform fails; elsewhere it is a skip (the packer leaves out a platform whose
@@ -183,10 +184,13 @@ fn every_packed_fmu_has_every_platform_with_the_34_functions_and_only_system_dep
                                 .filter(|n| n.starts_with("fmi2")),
                         );
                         assert_eq!(names, expected(), "{at} slice {i}: exported fmi2 functions");
+                        // LC_ID_DYLIB: the file as shipped, not the build's absolute path (and
+                        // not another model's library, which the merge could have paired).
                         let install_name = macho.name.unwrap_or_default();
-                        assert!(
-                            install_name.ends_with(&format!("/lib{lib}.dylib")),
-                            "{at} slice {i} is {install_name}, another model's library"
+                        assert_eq!(
+                            install_name,
+                            format!("@rpath/{id}.dylib"),
+                            "{at} slice {i}: install name"
                         );
                         for dylib in macho
                             .libs
