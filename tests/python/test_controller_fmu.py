@@ -36,7 +36,9 @@ class Controller:
         self.fmu.instantiate()
         self.fmu.setupExperiment(startTime=0.0)
         for name, value in params.items():
-            if isinstance(value, int):
+            if isinstance(value, bool):
+                self.fmu.setBoolean([self.vr[name]], [value])
+            elif isinstance(value, int):
                 self.fmu.setInteger([self.vr[name]], [value])
             else:
                 self.fmu.setReal([self.vr[name]], [value])
