@@ -6,7 +6,8 @@
 //! communication point t_k it sets ag(t_k) on the plant, reads the plant's outputs, sets the
 //! controller's inputs from them (through an optional [`Measurement`] hook), reads the
 //! controller's outputs (which depend on those inputs), sets the plant's inputs, records, then
-//! doSteps the plant and the controller from t_k to t_k + h.
+//! doSteps the plant and the controller from t_k to t_(k+1), the points of its [`TimeGrid`]
+//! (t_k = k h, or OSP libcosim's integer nanoseconds: [`Steps`]).
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS};
@@ -401,6 +402,69 @@ pub trait Measurement: Send {
     fn measure(&mut self, k: usize, values: &mut [f64]);
 }
 
+/// Where a run's communication points lie.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum TimeGrid {
+    /// t_k = k h, every doStep h (this master's own grid)
+    #[default]
+    Exact,
+    /// OSP libcosim's clock: k h in integer nanoseconds, t_k = ns / 1e9, each doStep
+    /// t_(k+1) - t_k; h must be a whole number of nanoseconds
+    Nanoseconds,
+}
+
+/// The communication points t_0, t_1, ... of a run with step h on a [`TimeGrid`]: the one place
+/// every runner takes t_k and the k-th doStep's step size from (the ground motion's samples stay
+/// indexed by k).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Steps {
+    h: f64,
+    /// The step in integer nanoseconds on [`TimeGrid::Nanoseconds`].
+    h_ns: Option<i64>,
+}
+
+impl Steps {
+    /// The grid of step `h`; on [`TimeGrid::Nanoseconds`] an error unless `h` is a whole number
+    /// of nanoseconds (the count converts back to the very step given).
+    pub fn new(grid: TimeGrid, h: f64) -> Result<Steps, String> {
+        let h_ns = match grid {
+            TimeGrid::Exact => None,
+            TimeGrid::Nanoseconds => {
+                let ns = (h * 1e9).round();
+                if !(ns >= 1.0 && ns < 2f64.powi(53) && ns / 1e9 == h) {
+                    return Err(format!(
+                        "the step {h} s is not a whole number of nanoseconds, which the \
+                         nanosecond time grid needs (libcosim's clock counts integer ns; \
+                         the nearest: {} s)",
+                        ns.max(1.0) / 1e9
+                    ));
+                }
+                Some(ns as i64)
+            }
+        };
+        Ok(Steps { h, h_ns })
+    }
+
+    /// t_k: k h, or on the nanosecond grid (k h) ns converted as libcosim's
+    /// `to_double_time_point` does (a duration<double> cast: the count divided by 1e9).
+    pub fn time(&self, k: usize) -> f64 {
+        match self.h_ns {
+            None => k as f64 * self.h,
+            // i128: k h in ns cannot overflow (i64 would after 292 years of simulated time).
+            Some(ns) => (k as i128 * ns as i128) as f64 / 1e9,
+        }
+    }
+
+    /// The step of the doStep from t_k: h, or on the nanosecond grid t_(k+1) - t_k (libcosim's
+    /// `to_double_duration`), which differs from h in the last bits at most points.
+    pub fn step(&self, k: usize) -> f64 {
+        match self.h_ns {
+            None => self.h,
+            Some(_) => self.time(k + 1) - self.time(k),
+        }
+    }
+}
+
 /// A closed-loop run of a plant FMU and a controller FMU.
 pub struct ClosedLoop {
     pub plant: Fmu,
@@ -413,6 +477,8 @@ pub struct ClosedLoop {
     pub progress: Option<indicatif::ProgressBar>,
     /// Applied to the measurements on their way to the controller, if set.
     pub measurement: Option<Box<dyn Measurement>>,
+    /// Where the communication points lie ([`TimeGrid::Exact`] unless set).
+    pub time_grid: TimeGrid,
 }
 
 /// Recorded trajectories: one row per communication point, columns named.
@@ -495,6 +561,7 @@ impl ClosedLoop {
             buf: vec![0.0; n],
             progress: None,
             measurement: None,
+            time_grid: TimeGrid::Exact,
         })
     }
 
@@ -543,7 +610,8 @@ impl ClosedLoop {
     }
 
     /// The stepping loop of every run (SPEC section 4), from t = 0 with one communication point
-    /// per sample of `ag` (step h): hand each `decimation`-th point's values of `plant_rec` and
+    /// per sample of `ag` (step h, on [`ClosedLoop::time_grid`]; `Err` for a step that grid
+    /// cannot take): hand each `decimation`-th point's values of `plant_rec` and
     /// `ctrl_rec` to `on_sample` instead of keeping them. Returns the failure during the run (of
     /// an FMU or of `on_sample`), `Err` only for one before the first step. The FMUs are
     /// terminated and freed however the run ends.
@@ -570,6 +638,7 @@ impl ClosedLoop {
             .iter()
             .map(|n| self.controller.real_vr(n.as_ref(), &any))
             .collect::<Result<_, _>>()?;
+        let steps = Steps::new(self.time_grid, h)?;
         self.initialize()?;
         let mut pv = vec![0.0; p_vrs.len()];
         let mut cv = vec![0.0; c_vrs.len()];
@@ -578,7 +647,7 @@ impl ClosedLoop {
         let result = (|| -> Result<(), String> {
             let mut k = 0;
             while let Some(a) = ag.next() {
-                let t = k as f64 * h;
+                let t = steps.time(k);
                 self.exchange(k, t, a)?;
                 if k % decimation == 0 {
                     self.plant.get_reals(&p_vrs, &mut pv, t)?;
@@ -599,7 +668,7 @@ impl ClosedLoop {
                         pb.inc(1);
                     }
                 }
-                self.advance(t, h)?;
+                self.advance(t, steps.step(k))?;
                 k += 1;
             }
             Ok(())

@@ -2,7 +2,7 @@
 //! library module of each command.
 
 use clap::{Args, Parser, Subcommand};
-use master::cosim::Value;
+use master::cosim::{Steps, TimeGrid, Value};
 use master::motion::{self, MotionRequest, MotionSource};
 use master::params::Assignments;
 use master::study::{available_threads, Case, StudyConfig};
@@ -141,6 +141,26 @@ impl MotionArgs {
             pga: None,
             ..self.clone()
         }
+    }
+}
+
+/// `--time-grid`, of the commands that step one closed loop (`run`, `ssp run`).
+#[derive(Args, Clone)]
+struct GridArgs {
+    /// Communication points: exact (t_k = k h, every doStep h) or nanoseconds (OSP libcosim's
+    /// clock: k h in integer nanoseconds, t_k = ns / 1e9, doStep t_(k+1) - t_k, which differs
+    /// from h in the last bits; --step a whole number of ns), to compare with libcosim bit for
+    /// bit
+    #[arg(long, value_enum, default_value_t = TimeGrid::Exact)]
+    time_grid: TimeGrid,
+}
+
+impl GridArgs {
+    /// Refuse a step the grid cannot take (a usage error, before anything is loaded).
+    fn check(&self, h: f64) -> Result<(), String> {
+        Steps::new(self.time_grid, h)
+            .map(|_| ())
+            .map_err(|e| format!("--time-grid nanoseconds --step {h}: {e}"))
     }
 }
 
@@ -477,6 +497,8 @@ struct RunArgs {
     /// Keep every n-th communication point
     #[arg(long, default_value_t = 1)]
     decimation: usize,
+    #[command(flatten)]
+    grid: GridArgs,
     /// Output CSV (the JSON summary goes next to it)
     #[arg(long, default_value = "out/run.csv")]
     out: PathBuf,
@@ -588,6 +610,8 @@ struct SspRunArgs {
     ssd: Option<String>,
     #[command(flatten)]
     motion: MotionArgs,
+    #[command(flatten)]
+    grid: GridArgs,
     /// Output CSV
     #[arg(long, default_value = "out/ssp/result.csv")]
     out: PathBuf,
@@ -872,6 +896,7 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     a.motion.check().map_err(usage)?;
     a.fmus.check(false).map_err(usage)?;
     check_decimation(a.decimation).map_err(usage)?;
+    a.grid.check(a.motion.step).map_err(usage)?;
     let m = a.motion.load_checked(None)?;
     println!("{}", m.info.header());
     let opts = master::run::RunOptions {
@@ -884,6 +909,7 @@ fn run(a: RunArgs) -> Result<(), Failure> {
         record: a.record,
         decimation: a.decimation,
         out: a.out,
+        time_grid: a.grid.time_grid,
     };
     Ok(master::run::run(&opts, &m, a.motion.step)?)
 }
@@ -1029,6 +1055,7 @@ fn ssp_run(a: SspRunArgs) -> Result<(), Failure> {
     if let Some(c) = a.case.filter(|&c| Case::from_letter(c).is_none()) {
         return Err(usage(format!("--case {c}: not a study case (a-j)")));
     }
+    a.grid.check(a.motion.step).map_err(usage)?;
     let m = a.motion.load_checked(None)?;
     println!("{}", m.info.header());
     let sel = a
@@ -1037,7 +1064,7 @@ fn ssp_run(a: SspRunArgs) -> Result<(), Failure> {
         .or(a.set)
         .or(a.ssd)
         .unwrap_or_default();
-    let rec = master::ssp::run_ssp(&a.ssp, &sel, &m.ag, a.motion.step)?;
+    let rec = master::ssp::run_ssp_on(&a.ssp, &sel, &m.ag, a.motion.step, a.grid.time_grid)?;
     create_parent(&a.out)?;
     master::report::write_record_csv(&a.out, &rec, 1)?;
     println!(

@@ -1,7 +1,9 @@
 //! `cosim run`: one closed-loop run of a plant and a controller FMU with chosen connections and
 //! recorded variables, written as CSV (header row) and a JSON summary next to it.
 
-use crate::cosim::{parse_connection, standard_connections, ClosedLoop, Connection, Fmu, Value};
+use crate::cosim::{
+    parse_connection, standard_connections, ClosedLoop, Connection, Fmu, TimeGrid, Value,
+};
 use crate::motion::Motion;
 use crate::report;
 use std::path::PathBuf;
@@ -23,6 +25,8 @@ pub struct RunOptions {
     pub decimation: usize,
     /// The CSV; the JSON summary goes next to it.
     pub out: PathBuf,
+    /// Where the communication points lie.
+    pub time_grid: TimeGrid,
 }
 
 impl RunOptions {
@@ -93,6 +97,7 @@ pub fn run(opts: &RunOptions, m: &Motion, h: f64) -> Result<(), String> {
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     lp.progress = Some(pb.clone());
+    lp.time_grid = opts.time_grid;
     let t0 = std::time::Instant::now();
     let (rec, err) = lp.run_keeping_partial(&m.ag, h, &pr, &cr, opts.decimation)?;
     pb.finish_and_clear();

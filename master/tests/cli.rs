@@ -311,6 +311,18 @@ const REFUSED_OTHERS: &[(&[&str], &str)] = &[
         "--case k: not a study case",
     ),
     (&["ssp", "run", "/no/such.ssp", "--pga", "nan"], "--pga NaN"),
+    (
+        &[
+            "ssp",
+            "run",
+            "/no/such.ssp",
+            "--time-grid",
+            "nanoseconds",
+            "--step",
+            "1.0000000005e-3",
+        ],
+        "--step 0.0010000000005: the step 0.0010000000005 s is not a whole number of nanoseconds",
+    ),
 ];
 
 #[test]
@@ -435,8 +447,11 @@ const OPTIONS: &[(&str, &[&str])] = &[
             "--controller-delay",
         ],
     ),
-    // connect: the connections; record: the columns
-    ("run", &["--connect", "--record", "--decimation"]),
+    // connect: the connections; record: the columns; time-grid: checked against --step
+    (
+        "run",
+        &["--connect", "--record", "--decimation", "--time-grid"],
+    ),
     // seeds, pgas, sweep-param/-ctrl: the grid; cases; threads: the workers
     (
         "sweep",
@@ -456,8 +471,9 @@ const OPTIONS: &[(&str, &[&str])] = &[
         "ssp write",
         &["--benchmark", "--stop-time", "--feedthrough", "--out"],
     ),
-    // case, set, ssd: exclusive selections of what to run (clap)
-    ("ssp run", &["--case", "--set", "--ssd"]),
+    // case, set, ssd: exclusive selections of what to run (clap); time-grid: checked against
+    // --step
+    ("ssp run", &["--case", "--set", "--ssd", "--time-grid"]),
     // the grid and its motions
     (
         "tune",

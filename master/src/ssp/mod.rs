@@ -33,7 +33,7 @@ mod run;
 mod write;
 
 pub use read::{read_ssp, read_ssv_file, SspComponent, SspConnection, SspSystem};
-pub use run::run_ssp;
+pub use run::{run_ssp, run_ssp_on};
 pub use write::{
     benchmark_ssv, ssv_text, write_ssp, BenchmarkSets, WriteOptions, Written, GROUND_MOTION_CSV,
 };

@@ -1,7 +1,7 @@
 //! The runner: an archive's system through [`ClosedLoop`], in the order of SPEC section 4.
 
 use super::{read_ssp, read_zip_entry};
-use crate::cosim::{ClosedLoop, Connection, Fmu, Record};
+use crate::cosim::{ClosedLoop, Connection, Fmu, Record, TimeGrid};
 use crate::study::recorded;
 use fmi::schema::fmi2::Causality;
 use std::path::Path;
@@ -17,6 +17,18 @@ static RUN_COUNTER: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUs
 /// of [`crate::study::recorded`] (those the FMUs have) and every other declared Real connector,
 /// named `plant.NAME` and `ctrl.NAME`.
 pub fn run_ssp(path: &Path, selection: &str, ag: &[f64], h: f64) -> Result<Record, String> {
+    run_ssp_on(path, selection, ag, h, TimeGrid::Exact)
+}
+
+/// [`run_ssp`] with the communication points on `grid` ([`TimeGrid::Nanoseconds`]: those OSP
+/// libcosim gives the FMUs).
+pub fn run_ssp_on(
+    path: &Path,
+    selection: &str,
+    ag: &[f64],
+    h: f64,
+    grid: TimeGrid,
+) -> Result<Record, String> {
     let mut sys = read_ssp(path, selection)?;
     let what = format!("{}: {}", path.display(), sys.ssd);
     // The ground-motion element (a component whose ag drives the plant's ag): this master
@@ -109,6 +121,7 @@ pub fn run_ssp(path: &Path, selection: &str, ag: &[f64], h: f64) -> Result<Recor
         }
         let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)
             .map_err(|e| format!("{what}: {e}"))?;
+        lp.time_grid = grid;
         lp.run(ag, h, &pr, &cr, 1)
     })();
     let _ = std::fs::remove_dir_all(&dir);
