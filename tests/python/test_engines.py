@@ -20,9 +20,12 @@ libcosim's grid (integer nanoseconds, 1 ms); case (c), whose voltage does not de
 equals the Rust master to 1e-12; case (d) differs from the Rust master by the one-step feedback
 delay of Jacobi stepping (measured below) with the feedthrough controller (`ssp write
 --feedthrough`). With the archive's default controller, the delayed one without direct feedthrough
-(issue 14 point 4), ecos, FMPy and the Rust master give bit-identical results and libcosim agrees
-to 1.7e-9 of peak: its step sizes come from integer nanoseconds, and a Jacobi master written
-here (FMPy's FMU2Slave) on libcosim's time points equals libcosim bit for bit.
+(issue 14 point 4), ecos, FMPy and the Rust master give bit-identical results, and so do libcosim
+and the Rust master on libcosim's grid (`cosim ssp run --time-grid nanoseconds`: t_k = k * 1e6 ns
+converted as n / 1e9, doStep t_(k+1) - t_k). On the Rust master's exact grid (t_k = k h, every
+step 1e-3) libcosim differs by 1.7e-9 of peak: its step sizes come from integer nanoseconds, and a
+Jacobi master written here (FMPy's FMU2Slave) on libcosim's time points equals libcosim bit for
+bit.
 
 Measured: ecos and FMPy bit-identical (cases c, d); libcosim vs ecos 2.8e-11 of peak at most
 (a[1], case d), the plant's outputs only (libcosim's observer reads the plant's inputs after its
@@ -67,15 +70,14 @@ TOL_CASE_C = 1e-12      # v does not depend on the loop: every master the same
 # xd[1] 2.5e-3, x[1] 1.4e-4, a[4] 2.0e-5.
 TOL_CASE_D = 5e-2
 # The delayed controller (no feedthrough): ecos, FMPy and the Rust master measured bit-identical
-# (cases d, i); libcosim against them 1.7e-9 of peak at most (a[1], case d; xd[1] 6.0e-10, f
-# 4.2e-10, x[1] 6.8e-11), 2.6e-14 in case (i). libcosim passes doStep the step as the difference
-# of two time points converted from integer nanoseconds, which differs from 1e-3 in the last bits
-# at 4992 of the 5000 steps (libcosim's time.hpp, to_double_duration): a Jacobi master on those
-# time points equals libcosim bit for bit (test_on_libcosims_grid_a_jacobi_master_equals_libcosim);
-# the adaptive voltage law's switching carries the last bits further than in the feedthrough
-# archive (2.8e-11 there).
+# (cases d, i), and libcosim and the Rust master with --time-grid nanoseconds bit-identical too
+# (cases d, i: 0 in every plant output compared). libcosim passes doStep the step as the
+# difference of two time points converted from integer nanoseconds, which differs from 1e-3 in the
+# last bits at 4992 of the 5000 steps (libcosim's time.hpp, to_double_duration); against the Rust
+# master on its exact grid libcosim is 1.7e-9 of peak off (a[1], case d; xd[1] 6.0e-10, f 4.2e-10,
+# x[1] 6.8e-11), 2.6e-14 in case (i): the adaptive voltage law's switching carries the last bits
+# further than in the feedthrough archive (2.8e-11 there).
 TOL_DELAYED = 1e-9
-TOL_DELAYED_LIBCOSIM = 5e-9
 
 log_output_level(CosimLogLevel.WARNING)
 
@@ -216,10 +218,12 @@ def fmpy_run(work, case: str) -> np.ndarray:
     return np.vstack([np.full(len(PLANT), np.nan), rows])
 
 
-def rust_run(work, case: str) -> np.ndarray:
-    out = work["dir"] / f"rust_{case}.csv"
+def rust_run(work, case: str, time_grid: str = "exact") -> np.ndarray:
+    """`cosim ssp run` of the case; time_grid "nanoseconds" steps on libcosim's time points."""
+    out = work["dir"] / f"rust_{case}_{time_grid}.csv"
     cosim("run", str(work["ssp"]), "--case", case, "--motion", "kanai-tajimi", "--seed", "1",
-          "--rms", "0.5", "--duration", str(DURATION), "--step", str(H), "--out", str(out))
+          "--rms", "0.5", "--duration", str(DURATION), "--step", str(H), "--time-grid", time_grid,
+          "--out", str(out))
     r = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
     # The voltage the plant gets is the controller's v (the record has it as ctrl.v).
     cols = [r[f"plant.{n}"] if f"plant.{n}" in r.dtype.names else r[f"ctrl.{n}"] for n in PLANT]
@@ -312,7 +316,8 @@ def test_case_d_the_jacobi_engines_lag_the_rust_master_by_one_step_of_feedback(w
 @pytest.mark.parametrize("case", ["d", "i"])
 def test_with_the_delayed_controller_every_engine_gives_the_same_answer(delayed, case):
     """Issue 14 points 4-5: no feedthrough, so the Jacobi engines and the Rust master's SPEC 4
-    order give the controller the same inputs at every point."""
+    order give the controller the same inputs at every point; libcosim on the same time grid
+    (the Rust master with --time-grid nanoseconds)."""
     r = rust_run(delayed, case)
     _, e = cached("ecos-delayed", ecos_run, delayed, case)
     n = min(len(r), len(e))
@@ -327,12 +332,22 @@ def test_with_the_delayed_controller_every_engine_gives_the_same_answer(delayed,
         d = rel_peak(f[:m], r[:m], slice(1, m))
         print(f"case ({case}), delayed, FMPy vs Rust master:", {k: f"{v:.1e}" for k, v in d.items()})
         assert max(d.values()) <= TOL_DELAYED, d
+    # libcosim against the Rust master on libcosim's grid (integer nanoseconds).
+    rn = rust_run(delayed, case, "nanoseconds")
     _, lc = cached("libcosim-delayed", libcosim_run, delayed, case)
-    m = min(len(lc), len(r))
-    d = rel_peak(lc[:m], r[:m], slice(1, m))
+    m = min(len(lc), len(rn))
+    d = rel_peak(lc[:m], rn[:m], slice(1, m))
     d.pop("ag"), d.pop("v")  # libcosim's observer reads the plant's inputs one row late
-    print(f"case ({case}), delayed, libcosim vs Rust master:", {k: f"{v:.1e}" for k, v in d.items()})
-    assert max(d.values()) <= TOL_DELAYED_LIBCOSIM, d
+    print(f"case ({case}), delayed, libcosim vs Rust master --time-grid nanoseconds:",
+          {k: f"{v:.1e}" for k, v in d.items()})
+    assert max(d.values()) <= TOL_DELAYED, d
+    # The grid is what closes the gap: on the exact grid libcosim differs (else the option and
+    # the docstring are stale).
+    d = rel_peak(lc[:m], r[:m], slice(1, m))
+    d.pop("ag"), d.pop("v")
+    print(f"case ({case}), delayed, libcosim vs Rust master on its exact grid:",
+          {k: f"{v:.1e}" for k, v in d.items()})
+    assert max(d.values()) > 0.0, d
 
 
 NS_SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"
@@ -387,8 +402,9 @@ def jacobi_run(work, case: str, grid: list[float]) -> np.ndarray:
 
 
 def test_on_libcosims_grid_a_jacobi_master_equals_libcosim(delayed):
-    """What libcosim's 1.7e-9 is: its grid. A Jacobi master stepping the delayed archive's FMUs on
-    libcosim's time points equals libcosim bit for bit (measured: 0 in every plant output)."""
+    """What libcosim's 1.7e-9 against the Rust master's exact grid is: its grid. A Jacobi master
+    stepping the delayed archive's FMUs on libcosim's time points equals libcosim bit for bit
+    (measured: 0 in every plant output), as the Rust master with --time-grid nanoseconds does."""
     b = jacobi_run(delayed, "d", libcosim_grid())
     _, lc = cached("libcosim-delayed", libcosim_run, delayed, "d")
     n = min(len(lc), len(b))
