@@ -475,8 +475,9 @@ struct StudyArgs {
     #[arg(long, default_value_t = 1)]
     decimation: usize,
     /// Run the cases again with the controller's delayed variant (<stem>Delayed.fmu beside it:
-    /// a one-sample computation delay, no feedthrough) into OUT/delayed, and write what the delay
-    /// costs each case (OUT/delay_comparison.csv)
+    /// a one-sample computation delay, no feedthrough) into OUT/delayed, and with it compensated
+    /// (delayCompensation = true) into OUT/compensated; write what the delay costs each case
+    /// (OUT/delay_comparison.csv) and what the compensation recovers (OUT/delay_compensation.csv)
     #[arg(long, conflicts_with = "benchmark")]
     controller_delay: bool,
 }
@@ -590,6 +591,10 @@ struct SspWriteArgs {
     /// benchmark's archive always holds its own feedthrough controller
     #[arg(long, conflicts_with = "benchmark")]
     feedthrough: bool,
+    /// Bind delayCompensation = true in every case (the delayed controller's one-step state
+    /// prediction)
+    #[arg(long, conflicts_with = "feedthrough")]
+    delay_compensation: bool,
     /// Output file
     #[arg(long, default_value = "target/ssp/IsolatedBuilding.ssp")]
     out: PathBuf,
@@ -1009,7 +1014,7 @@ fn sweep(a: SweepArgs) -> Result<(), Failure> {
 fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
     positive("--stop-time", a.stop_time).map_err(usage)?;
     a.fmus.check(false).map_err(usage)?;
-    let opts = match &a.benchmark {
+    let mut opts = match &a.benchmark {
         None => {
             let plant_parameters = a.fmus.check_owned(&master::study::ALL_CASES)?;
             a.fmus.stories()?;
@@ -1045,6 +1050,10 @@ fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
             }
         }
     };
+    if a.delay_compensation {
+        let on = ("delayCompensation".to_string(), Value::Boolean(true));
+        opts.controller_parameters.push(on);
+    }
     master::ssp::write_ssp(&a.out, &opts)?;
     println!("wrote {}", a.out.display());
     Ok(())

@@ -368,6 +368,47 @@ pub fn comparison_table(
     s
 }
 
+/// The three runs of `cosim study --controller-delay`, every figure of every case:
+/// `case,label,metric,feedthrough,delayed,compensated,delayed_ratio,compensated_ratio,recovered`
+/// (ratios to feedthrough, empty where it is 0; recovered = (delayed - compensated) / (delayed -
+/// feedthrough), the share of the delay's change the compensation takes back: 1 all of it, 0
+/// none, < 0 further off; empty where the delay changes nothing).
+pub fn write_compensation_csv(
+    path: &Path,
+    feedthrough: &[(Case, Metrics)],
+    delayed: &[(Case, Metrics)],
+    compensated: &[(Case, Metrics)],
+) -> Result<(), String> {
+    let ratio = |x: f64, of: f64| {
+        if of != 0.0 {
+            format!("{}", x / of)
+        } else {
+            String::new()
+        }
+    };
+    let mut s = String::from(
+        "case,label,metric,feedthrough,delayed,compensated,delayed_ratio,compensated_ratio,recovered\n",
+    );
+    for (case, f, d) in paired(feedthrough, delayed) {
+        let Some((_, c)) = compensated.iter().find(|(k, _)| *k == case) else {
+            continue;
+        };
+        let figures = f.figures().into_iter().zip(d.figures()).zip(c.figures());
+        for (((name, a), (_, b)), (_, p)) in figures {
+            let _ = writeln!(
+                s,
+                "{},\"{}\",{name},{a},{b},{p},{},{},{}",
+                case.letter(),
+                case.label(),
+                ratio(b, a),
+                ratio(p, a),
+                ratio(b - p, b - a)
+            );
+        }
+    }
+    std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
 /// Every figure of every case with both feedbacks: `case,label,metric,full_state,kalman,ratio`
 /// (ratio kalman / full_state, empty where full_state is 0).
 pub fn write_feedback_csv(

@@ -540,9 +540,11 @@ pub fn write_study(
 
 /// `cosim study --controller-delay`: the study with the controller as configured into `out`,
 /// then with its delayed variant (one-sample computation delay, no feedthrough: the FMU
-/// `<stem>Delayed.fmu` beside it) into `out/delayed`, each as [`write_study`] writes it; then
-/// what the delay costs each law (printed, and `out/delay_comparison.csv`: ratio delayed /
-/// feedthrough).
+/// `<stem>Delayed.fmu` beside it) into `out/delayed`, then the delayed variant with
+/// `delayCompensation` (the one-step state prediction) into `out/compensated`, each as
+/// [`write_study`] writes it; then what the delay costs each law (printed, and
+/// `out/delay_comparison.csv`: ratio delayed / feedthrough) and what the compensation recovers
+/// (printed, and `out/delay_compensation.csv`, [`report::write_compensation_csv`]).
 pub fn write_delay_study(
     cfg: &StudyConfig,
     cases: &[Case],
@@ -567,14 +569,33 @@ pub fn write_delay_study(
         &out.join("delayed"),
         decimation,
     )?;
+    let mut compensated = delayed.clone();
+    compensated
+        .controller_parameters
+        .push(("delayCompensation".into(), Value::Boolean(true)));
+    println!(
+        "\n== The delayed controller with delayCompensation = true (one-step state prediction)"
+    );
+    let predicted = write_study(
+        &compensated,
+        cases,
+        motion_name,
+        &out.join("compensated"),
+        decimation,
+    )?;
     println!("\nFeedthrough against the delayed controller (ratio delayed / feedthrough):");
     println!("{}", report::comparison_table(&now, &late, "dly/ft"));
+    println!(
+        "Feedthrough against the compensated delayed controller (ratio compensated / feedthrough):"
+    );
+    println!("{}", report::comparison_table(&now, &predicted, "cmp/ft"));
     report::write_comparison_csv(
         &out.join("delay_comparison.csv"),
         &now,
         &late,
         ("feedthrough", "delayed"),
-    )
+    )?;
+    report::write_compensation_csv(&out.join("delay_compensation.csv"), &now, &late, &predicted)
 }
 
 /// `cosim study --feedback both`: the study with the controller parameters `full` (full-state

@@ -469,7 +469,14 @@ const OPTIONS: &[(&str, &[&str])] = &[
     // variant
     (
         "ssp write",
-        &["--benchmark", "--stop-time", "--feedthrough", "--out"],
+        // delay-compensation: one controller parameter in every case
+        &[
+            "--benchmark",
+            "--stop-time",
+            "--feedthrough",
+            "--delay-compensation",
+            "--out",
+        ],
     ),
     // case, set, ssd: exclusive selections of what to run (clap); time-grid: checked against
     // --step
@@ -761,6 +768,34 @@ fn controller_delay_writes_what_the_delay_costs_each_case() {
     let (c, p) = (ratios("c"), ratios("d"));
     assert!(c.len() >= 10 && c.iter().all(|r| *r == 1.0), "{c:?}");
     assert!(p.iter().any(|r| *r != 1.0), "{p:?}");
+    // The third run, with delayCompensation: (c) unchanged again (nothing recovered, since
+    // nothing was lost), (d) changed again, differently from the uncompensated run.
+    assert!(
+        stdout.contains("ratio compensated / feedthrough"),
+        "{stdout}"
+    );
+    assert!(d.join("compensated/metrics.csv").is_file());
+    let csv = std::fs::read_to_string(d.join("delay_compensation.csv")).unwrap();
+    assert_eq!(
+        csv.lines().next(),
+        Some("case,label,metric,feedthrough,delayed,compensated,delayed_ratio,compensated_ratio,recovered")
+    );
+    let columns = |case: &str| -> Vec<Vec<String>> {
+        csv.lines()
+            .filter(|l| l.starts_with(&format!("{case},")))
+            .map(|l| l.rsplit(',').take(6).map(String::from).collect())
+            .collect()
+    };
+    let (c, p) = (columns("c"), columns("d"));
+    assert!(c.len() >= 10, "{c:?}");
+    for row in &c {
+        // reversed: recovered, compensated_ratio, delayed_ratio, compensated, delayed, feedthrough
+        assert!(row[0].is_empty() && row[3] == row[5], "{row:?}");
+    }
+    assert!(
+        p.iter().any(|row| row[3] != row[4] && row[4] != row[5]),
+        "{p:?}"
+    );
     let (code, _, err) = cosim(&[&args[..], &["--feedback", "both", "--out", out]].concat());
     assert_eq!(code, 2, "{err}");
     assert!(
