@@ -587,9 +587,9 @@ struct SspWriteArgs {
     stop_time: f64,
     /// Pack the controller FMU as given, with direct feedthrough (SPEC 4 order, which Jacobi
     /// engines cannot follow); by default the archive holds its delayed variant
-    /// (<stem>Delayed.fmu beside it: no feedthrough, the same results in every engine); a
-    /// benchmark's archive always holds its own feedthrough controller
-    #[arg(long, conflicts_with = "benchmark")]
+    /// (<stem>Delayed.fmu beside it: no feedthrough, the same results in every engine), a
+    /// benchmark's archive too (MRDamperController_dyke_1996Delayed.fmu)
+    #[arg(long)]
     feedthrough: bool,
     /// Bind delayCompensation = true in every case (the delayed controller's one-step state
     /// prediction)
@@ -1014,19 +1014,21 @@ fn sweep(a: SweepArgs) -> Result<(), Failure> {
 fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
     positive("--stop-time", a.stop_time).map_err(usage)?;
     a.fmus.check(false).map_err(usage)?;
+    // Issue 14: the delayed controller, so that every engine gives the same answer.
+    let controller = |fmu: &Path| -> Result<PathBuf, Failure> {
+        if a.feedthrough {
+            Ok(fmu.to_path_buf())
+        } else {
+            master::ssp::delayed_controller(fmu).map_err(usage)
+        }
+    };
     let mut opts = match &a.benchmark {
         None => {
             let plant_parameters = a.fmus.check_owned(&master::study::ALL_CASES)?;
             a.fmus.stories()?;
-            // Issue 14: the delayed controller, so that every engine gives the same answer.
-            let controller_fmu = if a.feedthrough {
-                a.fmus.controller.clone()
-            } else {
-                master::ssp::delayed_controller(&a.fmus.controller).map_err(usage)?
-            };
             master::ssp::WriteOptions {
                 plant_fmu: a.fmus.plant.clone(),
-                controller_fmu,
+                controller_fmu: controller(&a.fmus.controller)?,
                 plant_parameters,
                 controller_parameters: a.fmus.controller_parameters()?,
                 stop_time: a.stop_time,
@@ -1039,7 +1041,7 @@ fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
             let fmu_dir = master::benchmark::default_fmu_dir(&repo());
             master::ssp::WriteOptions {
                 plant_fmu: fmu_dir.join(bench.plant_fmu),
-                controller_fmu: fmu_dir.join(bench.controller_fmu),
+                controller_fmu: controller(&fmu_dir.join(bench.controller_fmu))?,
                 stop_time: (m.ag.len().max(1) - 1) as f64 * bench.h,
                 benchmark: Some(master::ssp::BenchmarkSets {
                     benchmark: bench,

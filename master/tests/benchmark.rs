@@ -98,19 +98,36 @@ fn every_case_has_the_benchmark_damper_and_its_own_laws() {
 }
 
 /// The SSP archive's parameter set of a case, run by the SSP runner, gives the record of the
-/// benchmark's own run of that case, bit for bit (over the first 0.3 s of the motion).
+/// benchmark's own run of that case, bit for bit (over the first 0.3 s of the motion), with the
+/// benchmark's feedthrough controller (`--feedthrough`; by default the archive holds its delayed
+/// variant, as the study's archive does).
 #[test]
 fn the_ssp_parameter_sets_run_as_the_benchmark() {
     let ssp = tmp("ssp").join("dyke1996.ssp");
-    let (code, _, err) = cosim(&[
-        "ssp",
-        "write",
-        "--benchmark",
-        "dyke1996",
-        "--out",
-        ssp.to_str().unwrap(),
-    ]);
-    assert_eq!(code, 0, "{err}");
+    let delayed = tmp("ssp").join("dyke1996-delayed.ssp");
+    for (out, feedthrough) in [(&ssp, true), (&delayed, false)] {
+        let mut args = vec!["ssp", "write", "--benchmark", "dyke1996"];
+        if feedthrough {
+            args.push("--feedthrough");
+        }
+        let (code, _, err) = cosim(&[&args[..], &["--out", out.to_str().unwrap()]].concat());
+        assert_eq!(code, 0, "{err}");
+        // The controller the archive holds carries resources/computation_delay.txt or not.
+        let mut archive = zip::ZipArchive::new(std::fs::File::open(out).unwrap()).unwrap();
+        let mut fmu = Vec::new();
+        std::io::Read::read_to_end(
+            &mut archive.by_name(master::ssp::CONTROLLER_SOURCE).unwrap(),
+            &mut fmu,
+        )
+        .unwrap();
+        let fmu = zip::ZipArchive::new(std::io::Cursor::new(fmu)).unwrap();
+        assert_eq!(
+            fmu.index_for_name(master::ssp::DELAY_RESOURCE_ENTRY)
+                .is_some(),
+            !feedthrough,
+            "{args:?}"
+        );
+    }
     let motion = DYKE_1996.motion(&project_data::repo_root()).unwrap();
     let ag: Vec<f64> = motion.ag[..300].to_vec();
     let cfg = DYKE_1996

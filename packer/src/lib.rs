@@ -185,6 +185,7 @@ pub fn shipped_fmus() -> Vec<FmuSpec> {
         // The benchmark of SPEC section 8 (master::benchmark runs it).
         (&PLANT, "_dyke_1996", Some(&dyke)),
         (&CONTROLLER, "_dyke_1996", Some(&dyke)),
+        (&CONTROLLER_DELAYED, "_dyke_1996Delayed", Some(&dyke)),
     ]
     .into_iter()
     .map(|(model, variant, structure)| {
