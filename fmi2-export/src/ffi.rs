@@ -8,7 +8,7 @@
 
 use crate::instance::{allowed, Instance, MachineState, TypeGroup, INSTANCE_TAG};
 use crate::logger::Logger;
-use crate::state::{Snapshot, SNAPSHOT_TAG};
+use crate::state::{self, Snapshot, SNAPSHOT_TAG};
 use crate::types::*;
 use crate::Model;
 use std::cell::{Cell, RefCell};
@@ -24,8 +24,9 @@ thread_local! {
 }
 
 /// A panic hook that keeps panics inside FMI calls off stderr (their message is logged through
-/// the importer's callback instead) and leaves every other panic to the previous hook. It is the
-/// library's only process-wide state and holds no instance data.
+/// the importer's callback instead) and leaves every other panic to the previous hook. It and the
+/// list of live FMU-state addresses (`state.rs`) are the library's only process-wide state; neither
+/// holds instance data.
 fn install_panic_hook() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
@@ -462,12 +463,27 @@ pub unsafe fn set_string<M: Model>(
     })
 }
 
+/// `p` as one of this library's live states; `None` (without following `p`) for anything else.
 unsafe fn snapshot_ref<'a>(p: fmi2FMUstate) -> Option<&'a mut Snapshot> {
-    if p.is_null() {
+    if !state::is_live(p) {
         return None;
     }
     let s = &mut *(p as *mut Snapshot);
     (s.tag == SNAPSHOT_TAG).then_some(s)
+}
+
+/// An `fmi2FMUstate*` argument that is itself one of this library's states: the caller passed the
+/// state where the standard asks for its address (fmusim 0.0.39 does in fmi2FreeFMUstate). Logged.
+fn state_given_for_its_address<M: Model>(
+    inst: &Instance<M>,
+    function: &str,
+    state: *mut fmi2FMUstate,
+) -> bool {
+    let given = state::is_live(state as fmi2FMUstate);
+    if given {
+        inst.log.error(&format!("{function}: FMUstate is a state, not its address: this argument is an fmi2FMUstate* (pass &state)"));
+    }
+    given
 }
 
 /// # Safety
@@ -482,9 +498,14 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
                 .error("fmi2GetFMUstate: FMUstate is a null pointer");
             return fmi2Error;
         }
+        if state_given_for_its_address(inst, "fmi2GetFMUstate", state) {
+            return fmi2Error;
+        }
         let snap = inst.snapshot();
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            let new = Box::into_raw(Box::new(snap));
+            state::register(new);
+            *state = new as fmi2FMUstate;
         } else if let Some(existing) = snapshot_ref(*state) {
             *existing = snap;
         } else {
@@ -518,11 +539,18 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
 /// FMI 2.0 contract.
 pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
     with_instance::<M>(c, "fmi2FreeFMUstate", |inst| {
-        if state.is_null() || (*state).is_null() {
+        if state.is_null() {
+            return fmi2OK; // nothing to free
+        }
+        if state_given_for_its_address(inst, "fmi2FreeFMUstate", state) {
+            return fmi2Error;
+        }
+        if (*state).is_null() {
             return fmi2OK; // nothing to free
         }
         match snapshot_ref(*state) {
             Some(snap) => {
+                state::unregister(*state);
                 snap.tag = 0;
                 drop(Box::from_raw(snap as *mut Snapshot));
                 *state = std::ptr::null_mut();
@@ -622,6 +650,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
                 .error("fmi2DeSerializeFMUstate: FMUstate is a null pointer");
             return fmi2Error;
         }
+        if state_given_for_its_address(inst, "fmi2DeSerializeFMUstate", state) {
+            return fmi2Error;
+        }
         let snap = match Snapshot::deserialize(bytes, inst.info.model_identifier, &inst.guid) {
             Ok(s) => s,
             Err(e) => {
@@ -639,7 +670,9 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             return fmi2Error;
         }
         if (*state).is_null() {
-            *state = Box::into_raw(Box::new(snap)) as fmi2FMUstate;
+            let new = Box::into_raw(Box::new(snap));
+            state::register(new);
+            *state = new as fmi2FMUstate;
         } else if let Some(existing) = snapshot_ref(*state) {
             *existing = snap;
         } else {

@@ -18,6 +18,9 @@
 //! Deserialization refuses another FMU's state (identifier or GUID), another format version,
 //! truncated or trailing bytes, and any corruption caught by the checksum.
 
+use std::ffi::c_void;
+use std::sync::{Mutex, MutexGuard, PoisonError};
+
 pub const MAGIC: &[u8; 8] = b"MRFMU2ST";
 pub const FORMAT_VERSION: u32 = 1;
 
@@ -33,6 +36,36 @@ pub struct Snapshot {
 }
 
 pub const SNAPSHOT_TAG: u64 = 0x4d52_464d_5553_5441; // "MRFMUSTA"
+
+/// The addresses of the states this library handed out (fmi2GetFMUstate, fmi2DeSerializeFMUstate)
+/// and has not freed. An FMU-state argument is looked up here before it is dereferenced, so that a
+/// pointer the library never made is refused instead of followed (fmusim 0.0.39 passes the state
+/// itself to fmi2FreeFMUstate, where the standard asks for its address). Library-wide, not per
+/// instance, because a state may be set on another instance of the same FMU.
+static LIVE_STATES: Mutex<Vec<usize>> = Mutex::new(Vec::new());
+
+fn live_states() -> MutexGuard<'static, Vec<usize>> {
+    // The list stays consistent even if a holder panicked: every change is a single push or remove.
+    LIVE_STATES.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// `snapshot` (from `Box::into_raw`) is handed out as an FMU state.
+pub fn register(snapshot: *mut Snapshot) {
+    live_states().push(snapshot as usize);
+}
+
+/// `state` is no longer handed out (it is being freed).
+pub fn unregister(state: *const c_void) {
+    let mut live = live_states();
+    if let Some(k) = live.iter().position(|&a| a == state as usize) {
+        live.swap_remove(k);
+    }
+}
+
+/// `state` is a state this library handed out and has not freed.
+pub fn is_live(state: *const c_void) -> bool {
+    !state.is_null() && live_states().contains(&(state as usize))
+}
 
 impl Snapshot {
     pub fn serialize(&self, identifier: &str, guid: &str) -> Vec<u8> {

@@ -592,3 +592,50 @@ fn a_panic_prints_nothing_to_stdout_or_stderr() {
     );
     assert!(stderr.trim().is_empty(), "stderr: {stderr}");
 }
+
+/// A pointer this FMU did not hand out as an FMU state is refused before it is followed, not
+/// dereferenced: fmusim 0.0.39 (Reference-FMUs) passes the state itself to fmi2FreeFMUstate where
+/// the standard asks for its address (fmi2FMUstate*), which crashed the FMU.
+#[test]
+fn fmu_state_functions_refuse_pointers_this_fmu_did_not_hand_out() {
+    let i = initialized("foreign-state");
+    unsafe {
+        let mut s: fmi2FMUstate = null_mut();
+        assert_eq!(fmi2GetFMUstate(i.c, &mut s), fmi2OK);
+        // The state where its address belongs (fmusim's call), in both functions taking one.
+        let state_as_address = s as *mut fmi2FMUstate;
+        assert_refused(&i, fmi2FreeFMUstate(i.c, state_as_address), "its address");
+        assert_refused(&i, fmi2GetFMUstate(i.c, state_as_address), "its address");
+        let bytes = [0 as fmi2Byte; 4];
+        assert_refused(
+            &i,
+            fmi2DeSerializeFMUstate(i.c, bytes.as_ptr(), 0, state_as_address),
+            "its address",
+        );
+        // Addresses this FMU never handed out, which would crash if followed.
+        let mut bogus = 0x10 as fmi2FMUstate;
+        let foreign = "a state made by this FMU";
+        assert_refused(&i, fmi2FreeFMUstate(i.c, &mut bogus), foreign);
+        assert_refused(&i, fmi2GetFMUstate(i.c, &mut bogus), foreign);
+        assert_refused(&i, fmi2SetFMUstate(i.c, bogus), foreign);
+        let mut size = 0;
+        assert_refused(
+            &i,
+            fmi2SerializedFMUstateSize(i.c, bogus, &mut size),
+            foreign,
+        );
+        let mut out = [0 as fmi2Byte; 8];
+        assert_refused(
+            &i,
+            fmi2SerializeFMUstate(i.c, bogus, out.as_mut_ptr(), out.len()),
+            foreign,
+        );
+        // The refused calls left the state as it was: it still sets and frees.
+        assert_eq!(fmi2SetFMUstate(i.c, s), fmi2OK);
+        let kept = s;
+        assert_eq!(fmi2FreeFMUstate(i.c, &mut s), fmi2OK);
+        assert!(s.is_null());
+        // A copy of a freed state's pointer is no longer a state.
+        assert_refused(&i, fmi2SetFMUstate(i.c, kept), foreign);
+    }
+}
