@@ -150,3 +150,38 @@ fn do_step_does_not_allocate() {
     }
     assert_eq!(fmi2_export::testing::allocations() - before, 0);
 }
+
+#[test]
+fn start_values_in_its_resources_describe_the_fmu_and_are_its_parameters() {
+    // The record 1, 2, 0 at 0.5 s; the start values choose it, its time axis x2, PGA 4, at 0.5 s:
+    // 1, 1.5, 2, 1, 0 (linear), times 4 / 2.
+    let dir = resources("starts", "time,ag\n0,1\n0.5,2\n1,0\n");
+    let starts = "# written\nmotion = 2\nsampleStep = 0.5\ntimeScale = 2.0\npga = 4.0\n";
+    std::fs::write(dir.join(variables::START_RESOURCE), starts).unwrap();
+    // What a writer packs (described_with) is the description the binary builds from the file.
+    let (xml, _) = described_with(starts).unwrap();
+    let guid = Fmu::guid(Some(&dir));
+    assert!(xml.contains(&format!("guid=\"{guid}\"")), "{xml}");
+    assert!(
+        xml.contains(r#"<Real min="0" max="1000" start="2"/>"#),
+        "{xml}"
+    );
+    assert_ne!(guid, Fmu::guid(None));
+    assert!(Fmu::try_instantiate("starts-shipped-guid", Some(&dir), &Fmu::guid(None)).is_none());
+    let p = Fmu::try_instantiate("starts", Some(&dir), &guid).expect("instantiate");
+    p.init(); // no parameter set
+    let want = [2.0, 3.0, 4.0, 2.0, 0.0];
+    assert_eq!(p.get("ag"), want[0]);
+    for (k, w) in want.iter().enumerate().skip(1) {
+        assert_eq!(p.step((k - 1) as f64 * 0.5, 0.5), fmi2OK);
+        assert_eq!(p.get("ag"), *w, "k {k}");
+    }
+    // A file that names no parameter of the FMU: fmi2Instantiate refuses it, naming the line.
+    std::fs::write(dir.join(variables::START_RESOURCE), "gain = 1\n").unwrap();
+    assert!(Fmu::try_instantiate("starts-bad", Some(&dir), &guid).is_none());
+    let e = fmi2_export::testing::last_error("starts-bad").unwrap_or_default();
+    assert!(
+        e.contains("start_values.txt line 1: \"gain = 1\": not a parameter of GroundMotion"),
+        "{e}"
+    );
+}

@@ -22,6 +22,10 @@ then its time axis is multiplied by <code>timeScale</code>; a record's time axis
 <code>pga</code> &gt; 0 the samples are scaled so that their peak is <code>pga</code>. At a
 communication point on the sample grid ag is the sample; between samples, linear interpolation;
 after the end, 0. Use the communication step as <code>sampleStep</code>.</p>
+<p>An FMU written by <code>cosim ground-motion --motion M</code> carries one motion for a tool
+without the project's master: the record (if M is one) in <code>resources/ground_motion.csv</code>
+and its parameters' start values in <code>resources/start_values.txt</code>, from which it
+describes itself (modelDescription.xml and GUID).</p>
 "#;
     fmi2_export::description::documentation_html(info, intro)
 }

@@ -16,12 +16,24 @@ use fmi2_export::{Logger, Model, ModelInfo, StepOutcome, Values};
 use semiactive::ground_motion::{samples, value_at, MotionKind, MotionSpec};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
-use variables::Layout;
+use variables::{Layout, Starts, START_RESOURCE};
 
 pub const MODEL_IDENTIFIER: &str = "GroundMotion";
 
 /// The record a `motion = record` reads, in the resources folder.
 pub const RECORD_RESOURCE: &str = "ground_motion.csv";
+
+/// What a GroundMotion FMU with the start values `starts_text` (`resources/start_values.txt`,
+/// see [`Starts::parse`]) carries besides its binaries: its modelDescription.xml and
+/// documentation/index.html, as its binary describes itself at fmi2Instantiate (the GUID is
+/// that of this description). For `cosim ground-motion`, which writes such FMUs.
+pub fn described_with(starts_text: &str) -> Result<(String, String), String> {
+    let (info, _) = GroundMotionFmu::with_starts(None, &Starts::parse(starts_text)?);
+    Ok((
+        fmi2_export::model_description_xml(&info),
+        docs::index_html(&info),
+    ))
+}
 
 /// More samples than this are refused (a 1e5 s excitation at 1 ms has 1e8: 800 MB).
 const MAX_SAMPLES: f64 = 2e7;
@@ -40,8 +52,14 @@ pub struct GroundMotionFmu {
 }
 
 impl GroundMotionFmu {
+    /// The shipped FMU: the default start values.
     pub fn new(resources: Option<&Path>) -> (ModelInfo, Self) {
-        let (info, layout) = variables::describe();
+        Self::with_starts(resources, &Starts::default())
+    }
+
+    /// An FMU whose parameters start at `starts` (a written FMU's `resources/start_values.txt`).
+    pub fn with_starts(resources: Option<&Path>, starts: &Starts) -> (ModelInfo, Self) {
+        let (info, layout) = variables::describe(starts);
         let resources = resources.map(Path::to_path_buf);
         (info, GroundMotionFmu { layout, resources })
     }
@@ -102,7 +120,17 @@ impl Model for GroundMotionFmu {
     type Running = Running;
 
     fn describe(resources: Option<&Path>) -> Result<(ModelInfo, Self), String> {
-        Ok(Self::new(resources))
+        let file = resources
+            .map(|r| r.join(START_RESOURCE))
+            .filter(|p| p.is_file());
+        let starts = match file {
+            Some(p) => Starts::parse(
+                &std::fs::read_to_string(&p)
+                    .map_err(|e| format!("cannot read {}: {e}", p.display()))?,
+            )?,
+            None => Starts::default(),
+        };
+        Ok(Self::with_starts(resources, &starts))
     }
 
     fn initialize(
