@@ -48,6 +48,17 @@ kalman: the sampled-data Kalman filter for the step h of each doStep, in current
 <p>The continuous design (kalman_residual) is computed at fmi2ExitInitializationMode, the sampled gain at
 the first doStep of each step size (one allocation); x_hat, xd_hat and every law output depend on the
 measurements set at the same communication point (none before the first doStep: x_hat(0) = 0).</p>
+<h2>Timing: MRDamperControllerDelayed (delayCompensation)</h2>
+<p>The delayed variant (resources/computation_delay.txt) has no direct feedthrough: doStep(t_k -> t_k+1)
+computes the laws from the inputs at t_k and publishes them for t_k+1 (a one-sample computation delay),
+so Jacobi and Gauss-Seidel masters give the same results. With <code>delayCompensation</code> = true it
+publishes instead the laws on the state predicted at t_k+1:</p>
+<pre>
+x_p(k+1|k) = Phi x_p(k) + gamma f_meas(t_k),  Phi = exp(A h), gamma = int_0^h exp(A s) ds b   (ag = 0)
+x_p(k) = [x; xd] (fullState) or x(k|k) (kalman: the prediction is the filter's x(k+1|k));  x_hat, xd_hat = x_p(k+1|k)
+</pre>
+<p>With direct feedthrough (MRDamperController.fmu) the parameter has no effect. A doStep that returns
+fmi2Discard leaves the outputs of t_k.</p>
 <h2>Connections with IsolatedStructure</h2>
 <pre>
 plant.x[i] -> ctrl.x[i],  plant.xd[i] -> ctrl.xd[i],  plant.f -> ctrl.f_meas,  ctrl.v -> plant.v
