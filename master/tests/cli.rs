@@ -803,3 +803,32 @@ fn controller_delay_writes_what_the_delay_costs_each_case() {
         "{err}"
     );
 }
+
+/// `ssp write --delay-compensation` (issue 14): delayCompensation = true in the controller's
+/// component-level set of every case (the sets ecos and libcosim apply); absent without it.
+#[test]
+fn ssp_write_delay_compensation_binds_it_in_every_case() {
+    let d = tmp("ssp-compensation");
+    let bound = r#"<ssv:Parameter name="delayCompensation"><ssv:Boolean value="true"/>"#;
+    for compensated in [true, false] {
+        let out = d.join(format!("{compensated}.ssp"));
+        let mut args = vec!["ssp", "write", "--out", out.to_str().unwrap()];
+        if compensated {
+            args.push("--delay-compensation");
+        }
+        let (code, _, err) = cosim(&args);
+        assert_eq!(code, 0, "{err}");
+        let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();
+        let sets: Vec<String> = zip
+            .file_names()
+            .filter(|n| n.ends_with("_ctrl.ssv"))
+            .map(String::from)
+            .collect();
+        assert_eq!(sets.len(), 10, "{sets:?}");
+        for set in sets {
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut zip.by_name(&set).unwrap(), &mut text).unwrap();
+            assert_eq!(text.contains(bound), compensated, "{set}: {text}");
+        }
+    }
+}
