@@ -66,6 +66,32 @@ pub fn check_archive(path: &Path) -> Result<(), String> {
     Ok(())
 }
 
+/// The zip archive `zip` with the entries `(name, content)` added (or replacing those of the same
+/// name), the others copied as they are.
+pub fn with_entries<N: AsRef<str>, C: AsRef<[u8]>>(
+    zip: &[u8],
+    entries: &[(N, C)],
+) -> Result<Vec<u8>, String> {
+    use std::io::Write;
+    let err = |e: &dyn std::fmt::Display| format!("rewriting the archive: {e}");
+    let mut src = zip::ZipArchive::new(std::io::Cursor::new(zip)).map_err(|e| err(&e))?;
+    let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    for i in 0..src.len() {
+        let f = src.by_index_raw(i).map_err(|e| err(&e))?;
+        if !entries.iter().any(|(n, _)| n.as_ref() == f.name()) {
+            out.raw_copy_file(f).map_err(|e| err(&e))?;
+        }
+    }
+    let o = zip::write::SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .unix_permissions(0o644);
+    for (name, content) in entries {
+        out.start_file(name.as_ref(), o).map_err(|e| err(&e))?;
+        out.write_all(content.as_ref()).map_err(|e| err(&e))?;
+    }
+    Ok(out.finish().map_err(|e| err(&e))?.into_inner())
+}
+
 #[cfg(test)]
 mod tests {
     use super::unsafe_name;

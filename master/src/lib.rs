@@ -1,7 +1,7 @@
 //! The co-simulation master: [`cosim`] loads FMUs through the `fmi` crate and runs a plant and a
 //! controller in closed loop (the one stepping loop, [`cosim::ClosedLoop`]); the commands of the
 //! `cosim` binary live here as library modules ([`plant`], [`run`], [`study`], [`benchmark`], [`sweep`],
-//! [`tune`], [`ssp`]), the binary only parses its arguments and calls them; [`estimation`] runs
+//! [`tune`], [`ssp`], [`ground_fmu`]), the binary only parses its arguments and calls them; [`estimation`] runs
 //! the controller's Kalman estimate beside the true states.
 
 pub mod archive;
@@ -10,6 +10,7 @@ pub mod cosim;
 pub mod estimation;
 pub mod fit;
 pub mod fmulog;
+pub mod ground_fmu;
 pub mod motion;
 pub mod params;
 pub mod plant;

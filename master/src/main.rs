@@ -29,9 +29,9 @@ struct MotionArgs {
     /// earthquake in Chopra's digitization; northridge-sylmar: Northridge-05 1994, Sylmar 090;
     /// loma-prieta-corralitos: Loma Prieta 1989, Corralitos 000; san-fernando-pacoima: San
     /// Fernando 1971, Pacoima Dam 164), or a PEER .AT2 / two-column CSV (time [s],
-    /// acceleration) file
-    #[arg(long, default_value = "random")]
-    motion: String,
+    /// acceleration) file [default: random; ssp write: kanai-tajimi]
+    #[arg(long = "motion", id = "motion", value_name = "MOTION")]
+    motion_given: Option<String>,
     /// Unit of the acceleration column of a CSV file: g, m/s2, cm/s2 [default: m/s2]
     #[arg(long)]
     unit: Option<String>,
@@ -63,6 +63,26 @@ struct MotionArgs {
 }
 
 impl MotionArgs {
+    /// `--motion`, random if not given.
+    fn motion(&self) -> &str {
+        self.motion_given.as_deref().unwrap_or("random")
+    }
+
+    /// `ssp write`'s motion: kanai-tajimi unless `--motion` is given; a built-in excitation
+    /// lasts `--duration`, else the stop time (on its own time axis: stop time / time scale).
+    fn for_archive(&self, stop_time: Option<f64>) -> MotionArgs {
+        let motion = self.motion_given.as_deref().unwrap_or("kanai-tajimi");
+        let duration = match (self.duration, stop_time) {
+            (None, Some(t)) if MotionSource::of(motion).is_built_in() => Some(t / self.time_scale),
+            (d, _) => d,
+        };
+        MotionArgs {
+            motion_given: Some(motion.to_string()),
+            duration,
+            ..self.clone()
+        }
+    }
+
     /// Refuse what cannot make sense or would be ignored, before anything is loaded.
     fn check(&self) -> Result<(), String> {
         positive("--step", self.step)?;
@@ -78,7 +98,7 @@ impl MotionArgs {
                 return Err(format!("--rms {r}: must be a number >= 0"));
             }
         }
-        let source = MotionSource::of(&self.motion);
+        let source = MotionSource::of(self.motion());
         motion::check_duration(source, self.duration())?;
         if !source.is_built_in() {
             let given = [
@@ -90,7 +110,7 @@ impl MotionArgs {
                 return Err(format!(
                     "{opt} is for the built-in excitations (random, kanai-tajimi) only; \
                      --motion {} is a record (scale it with --pga and --time-scale)",
-                    self.motion
+                    self.motion()
                 ));
             }
         }
@@ -98,7 +118,7 @@ impl MotionArgs {
             if !matches!(source, MotionSource::CsvFile(_)) {
                 return Err(format!(
                     "--unit is for a CSV file only; --motion {} carries its own unit",
-                    self.motion
+                    self.motion()
                 ));
             }
             motion::parse_unit(u)?;
@@ -111,7 +131,7 @@ impl MotionArgs {
     fn load_checked(&self, seed: Option<u64>) -> Result<motion::Motion, Failure> {
         let m = self.load(seed)?;
         m.info
-            .check_step(MotionSource::of(&self.motion).is_built_in())
+            .check_step(MotionSource::of(self.motion()).is_built_in())
             .map_err(Failure::Usage)?;
         Ok(m)
     }
@@ -122,8 +142,13 @@ impl MotionArgs {
 
     /// The ground motion these arguments name, with `seed` instead of `--seed` if given.
     fn load(&self, seed: Option<u64>) -> Result<motion::Motion, String> {
-        let req = MotionRequest {
-            motion: &self.motion,
+        motion::load(&self.request(seed)?, &repo())
+    }
+
+    /// What these arguments ask [`motion::load`] for, with `seed` instead of `--seed` if given.
+    fn request(&self, seed: Option<u64>) -> Result<MotionRequest<'_>, String> {
+        Ok(MotionRequest {
+            motion: self.motion(),
             unit: motion::parse_unit(self.unit.as_deref().unwrap_or("m/s2"))?,
             pga: self.pga,
             duration: self.duration(),
@@ -131,8 +156,7 @@ impl MotionArgs {
             rms: self.rms.unwrap_or(0.5),
             h: self.step,
             time_scale: self.time_scale,
-        };
-        motion::load(&req, &repo())
+        })
     }
 
     /// The same arguments without `--pga` (the sweep scales by its own PGA list).
@@ -325,6 +349,23 @@ enum Command {
     /// voltage, force): fit Spencer's Bouc-Wen and the modified LuGre model on its first part,
     /// judge them on the rest, write parameter sets (.ssv) for --params, report.json and fit.png
     Fit(FitArgs),
+    /// Write a GroundMotion FMU that gives one motion by itself, for Modelica, Simulink or any
+    /// FMI tool: the record in its resources, its parameters' start values set
+    GroundMotion(GroundMotionArgs),
+}
+
+#[derive(Args)]
+struct GroundMotionArgs {
+    /// The shipped GroundMotion FMU it is made from (its binaries)
+    #[arg(long, default_value = "target/fmu/GroundMotion.fmu")]
+    fmu: PathBuf,
+    /// The motion it gives (with the options of every command: the FMU's samples at --step are
+    /// those of `cosim --motion M` with the same options); --step is its sampleStep
+    #[command(flatten)]
+    motion: MotionArgs,
+    /// Output FMU
+    #[arg(long, default_value = "out/GroundMotion.fmu")]
+    out: PathBuf,
 }
 
 #[derive(Args)]
@@ -459,7 +500,7 @@ struct StudyArgs {
     /// Run a benchmark with all its settings (FMUs, damper, record, time scale, feedback per
     /// case; master::benchmark): dyke1996, the three-story building of Dyke et al. (1996), SPEC
     /// section 8. It takes only --out and --decimation
-    #[arg(long, value_name = "NAME", conflicts_with_all = BENCHMARK_OWNS)]
+    #[arg(long, value_name = "NAME", conflicts_with_all = BENCHMARK_OWNS, conflicts_with = "cases")]
     benchmark: Option<String>,
     #[command(flatten)]
     motion: MotionArgs,
@@ -542,8 +583,9 @@ enum SspCmd {
     Run(SspRunArgs),
 }
 
-/// The options a benchmark sets itself (refused beside `--benchmark`).
-const BENCHMARK_OWNS: [&str; 16] = [
+/// The options a benchmark sets itself (refused beside `--benchmark`; `study` also refuses
+/// `--cases`, `ssp write` `--stop-time`: its motion's duration).
+const BENCHMARK_OWNS: [&str; 15] = [
     "motion",
     "unit",
     "pga",
@@ -559,32 +601,24 @@ const BENCHMARK_OWNS: [&str; 16] = [
     "param",
     "params",
     "feedback",
-    "cases",
-];
-
-/// The options of `ssp write` a benchmark sets itself (its stop time is its motion's duration).
-const SSP_BENCHMARK_OWNS: [&str; 8] = [
-    "plant",
-    "controller",
-    "stories",
-    "ctrl",
-    "param",
-    "params",
-    "feedback",
-    "stop_time",
 ];
 
 #[derive(Args)]
 struct SspWriteArgs {
     /// Write a benchmark's parameter sets (one per case), its FMUs and its ground motion
     /// (resources/ground_motion.csv): dyke1996
-    #[arg(long, value_name = "NAME", conflicts_with_all = SSP_BENCHMARK_OWNS)]
+    #[arg(long, value_name = "NAME", conflicts_with_all = BENCHMARK_OWNS, conflicts_with = "stop_time")]
     benchmark: Option<String>,
     #[command(flatten)]
     fmus: FmuArgs,
-    /// Stop time of the DefaultExperiment [s] [default: 60; a benchmark's: its motion's duration]
-    #[arg(long, default_value_t = 60.0)]
-    stop_time: f64,
+    /// The GroundMotion element's motion (a record goes into its resources, time scale and PGA
+    /// as parameters); --step is its sampleStep
+    #[command(flatten)]
+    motion: MotionArgs,
+    /// Stop time of the DefaultExperiment [s] [default: the motion's duration as run (a
+    /// built-in excitation's: 60 s on its own time axis); a benchmark's: its motion's]
+    #[arg(long)]
+    stop_time: Option<f64>,
     /// Pack the controller FMU as given, with direct feedthrough (SPEC 4 order, which Jacobi
     /// engines cannot follow); by default the archive holds its delayed variant
     /// (<stem>Delayed.fmu beside it: no feedthrough, the same results in every engine), a
@@ -805,7 +839,7 @@ fn plant(a: PlantArgs) -> Result<(), Failure> {
         parameters: vec![],
     };
     let rows = master::plant::run_plant(&run, &a.out)?;
-    let MotionArgs { motion, step, .. } = &a.motion;
+    let (motion, step) = (a.motion.motion(), a.motion.step);
     let what = if motion == "random" && a.motion.pga.is_none() && a.motion.time_scale == 1.0 {
         let rms = a.motion.rms.unwrap_or(0.5);
         let seed = a.motion.seed.unwrap_or(1);
@@ -923,12 +957,12 @@ fn sweep(a: SweepArgs) -> Result<(), Failure> {
     use master::sweep::{self, Axis, Target};
     a.motion.check().map_err(usage)?;
     a.fmus.check(false).map_err(usage)?;
-    let built_in = MotionSource::of(&a.motion.motion).is_built_in();
+    let built_in = MotionSource::of(a.motion.motion()).is_built_in();
     if a.seeds.is_some() && !built_in {
         return Err(usage(format!(
             "--seeds is for the built-in excitations (random, kanai-tajimi) only; --motion {} \
              is a record",
-            a.motion.motion
+            a.motion.motion()
         )));
     }
     if a.motion.seed.is_some() {
@@ -993,7 +1027,7 @@ fn sweep(a: SweepArgs) -> Result<(), Failure> {
     for &seed in &seeds {
         let mut m = a.motion.without_pga().load_checked(Some(seed))?;
         if seeds.len() > 1 {
-            m.name = format!("{} seed {seed}", a.motion.motion);
+            m.name = format!("{} seed {seed}", a.motion.motion());
         }
         if motions.is_empty() {
             println!("{}", m.info.header());
@@ -1012,7 +1046,9 @@ fn sweep(a: SweepArgs) -> Result<(), Failure> {
 }
 
 fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
-    positive("--stop-time", a.stop_time).map_err(usage)?;
+    if let Some(t) = a.stop_time {
+        positive("--stop-time", t).map_err(usage)?;
+    }
     a.fmus.check(false).map_err(usage)?;
     // Issue 14: the delayed controller, so that every engine gives the same answer.
     let controller = |fmu: &Path| -> Result<PathBuf, Failure> {
@@ -1026,12 +1062,21 @@ fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
         None => {
             let plant_parameters = a.fmus.check_owned(&master::study::ALL_CASES)?;
             a.fmus.stories()?;
+            a.motion.check().map_err(usage)?;
+            let motion = a.motion.for_archive(a.stop_time);
+            motion.check().map_err(usage)?;
+            // What the GroundMotion element gives: these samples (the step checked as for a run).
+            let m = motion.load_checked(None)?;
+            let stop_time = a
+                .stop_time
+                .unwrap_or(m.info.record_duration * m.info.time_scale);
             master::ssp::WriteOptions {
                 plant_fmu: a.fmus.plant.clone(),
                 controller_fmu: controller(&a.fmus.controller)?,
                 plant_parameters,
                 controller_parameters: a.fmus.controller_parameters()?,
-                stop_time: a.stop_time,
+                stop_time,
+                motion: Some(master::motion::fmu_motion(&motion.request(None)?, &repo())?),
                 benchmark: None,
             }
         }
@@ -1122,6 +1167,16 @@ fn tune(a: TuneArgs) -> Result<(), Failure> {
     Ok(master::tune::tune(&base, &grid, &repo(), &a.out)?)
 }
 
+fn ground_motion(a: GroundMotionArgs) -> Result<(), Failure> {
+    a.motion.check().map_err(usage)?;
+    let m = a.motion.load_checked(None)?;
+    println!("{}", m.info.header());
+    let fm = master::motion::fmu_motion(&a.motion.request(None)?, &repo())?;
+    master::ground_fmu::write_ground_motion_fmu(&a.fmu, &fm, &a.out)?;
+    println!("wrote {}", a.out.display());
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let result = match Cli::parse().command {
         Command::Plant(a) => plant(a),
@@ -1136,6 +1191,7 @@ fn main() -> ExitCode {
         } => ssp_run(a),
         Command::Tune(a) => tune(a),
         Command::Fit(a) => fit(a),
+        Command::GroundMotion(a) => ground_motion(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -466,7 +466,7 @@ const OPTIONS: &[(&str, &[&str])] = &[
     ),
     // benchmark: conflicts with the options it sets; stories: checked against the FMUs;
     // stop-time: the DefaultExperiment; feedthrough: the controller as given, not its delayed
-    // variant
+    // variant; the motion's: the GroundMotion element's parameters and record
     (
         "ssp write",
         // delay-compensation: one controller parameter in every case
@@ -481,6 +481,8 @@ const OPTIONS: &[(&str, &[&str])] = &[
     // case, set, ssd: exclusive selections of what to run (clap); time-grid: checked against
     // --step
     ("ssp run", &["--case", "--set", "--ssd", "--time-grid"]),
+    // fmu: the shipped GroundMotion FMU it copies; the motion's: its resources and start values
+    ("ground-motion", &["--fmu"]),
     // the grid and its motions
     (
         "tune",
@@ -525,7 +527,16 @@ fn known_options(cmd: &str) -> Vec<&'static str> {
     let own = own.unwrap_or_else(|| {
         panic!("cosim {cmd}: a new command; add its options to OPTIONS in master/tests/cli.rs")
     });
-    let motion = ["plant", "study", "run", "sweep", "ssp run"].contains(&cmd);
+    let motion = [
+        "plant",
+        "study",
+        "run",
+        "sweep",
+        "ssp run",
+        "ssp write",
+        "ground-motion",
+    ]
+    .contains(&cmd);
     let fmus = ["study", "run", "sweep", "ssp write", "tune"].contains(&cmd);
     own.iter()
         .copied()

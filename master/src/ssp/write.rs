@@ -7,6 +7,7 @@ use super::{
     SSD_IDEAL_SEMI_ACTIVE, SYSTEM_NAME,
 };
 use crate::cosim::Value;
+use crate::motion::FmuMotion;
 use crate::study::{Case, ALL_CASES};
 use fmi::schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariable, ScalarVariableElement};
 use std::io::Write;
@@ -23,6 +24,9 @@ pub struct WriteOptions {
     pub controller_parameters: Vec<(String, Value)>,
     /// DefaultExperiment stopTime [s].
     pub stop_time: f64,
+    /// The GroundMotion element's motion (`cosim ssp write --motion`); `None`: the study's
+    /// default, a Kanai-Tajimi excitation over the stop time ([`study_ground`]).
+    pub motion: Option<FmuMotion>,
     /// Write the parameter sets of this benchmark's cases instead of the study's (the FMUs
     /// should be the benchmark's), and its ground motion as `resources/ground_motion.csv`.
     pub benchmark: Option<BenchmarkSets>,
@@ -49,11 +53,14 @@ pub const GROUND_MOTION_CSV: &str = "resources/ground_motion.csv";
 /// connections).
 type ParameterSet = (String, String, String, Vec<(String, Value)>, &'static str);
 
-/// The GroundMotion element's parameters of the study's archive: the Kanai-Tajimi excitation
-/// (seed 1, 0.5 m/s2 RMS) over the stop time at 1 ms, the master's `--motion kanai-tajimi`
-/// (it starts at ag(0) = 0, so a master that applies the first connection values one step late
-/// starts alike).
+/// The GroundMotion element's parameters of the study's archive: `opts.motion`'s, by default the
+/// Kanai-Tajimi excitation (seed 1, 0.5 m/s2 RMS) over the stop time at 1 ms, the master's
+/// `--motion kanai-tajimi` (it starts at ag(0) = 0, so a master that applies the first
+/// connection values one step late starts alike).
 fn study_ground(opts: &WriteOptions) -> Vec<(&'static str, Value)> {
+    if let Some(m) = &opts.motion {
+        return m.parameters.clone();
+    }
     vec![
         ("motion", Value::Integer(1)),
         ("seed", Value::Integer(1)),
@@ -361,25 +368,6 @@ fn ssd_text(
     ))
 }
 
-/// The zip archive `zip` with the entry `name` added (or replaced by) `content`.
-fn with_entry(zip: &[u8], name: &str, content: &[u8]) -> Result<Vec<u8>, String> {
-    let err = |e: &dyn std::fmt::Display| format!("adding {name}: {e}");
-    let mut src = zip::ZipArchive::new(std::io::Cursor::new(zip)).map_err(|e| err(&e))?;
-    let mut out = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    for i in 0..src.len() {
-        let f = src.by_index_raw(i).map_err(|e| err(&e))?;
-        if f.name() != name {
-            out.raw_copy_file(f).map_err(|e| err(&e))?;
-        }
-    }
-    let o = zip::write::SimpleFileOptions::default()
-        .compression_method(zip::CompressionMethod::Deflated)
-        .unix_permissions(0o644);
-    out.start_file(name, o).map_err(|e| err(&e))?;
-    out.write_all(content).map_err(|e| err(&e))?;
-    Ok(out.finish().map_err(|e| err(&e))?.into_inner())
-}
-
 /// Write the archive `out` from the packed FMUs: the SSD variants, both FMUs and the parameter
 /// sets of the ten study cases (each: `opts`' parameters, then the case's settings of
 /// [`Case::setup`]), or with `opts.benchmark` those of the benchmark's cases (the default SSD
@@ -460,9 +448,10 @@ pub fn write_ssp(out: &Path, opts: &WriteOptions) -> Result<Written, String> {
             ),
         ],
     };
-    let motion = match &opts.benchmark {
-        None => "a Kanai-Tajimi excitation",
-        Some(_) => "the benchmark's record",
+    let motion = match (&opts.benchmark, &opts.motion) {
+        (None, None) => "a Kanai-Tajimi excitation",
+        (None, Some(m)) => m.name.as_str(),
+        (Some(_), _) => "the benchmark's record",
     };
     for (ideal, name, own, what) in variants {
         let d = match &opts.benchmark {
@@ -489,7 +478,7 @@ pub fn write_ssp(out: &Path, opts: &WriteOptions) -> Result<Written, String> {
             std::fs::read(src).map_err(|e| format!("cannot read {}: {e}", src.display()))?;
         files.push((entry.to_string(), bytes, false));
     }
-    // The GroundMotion FMU beside the plant's; a benchmark's record goes into its resources.
+    // The GroundMotion FMU beside the plant's; a record goes into its resources.
     let ground_fmu = opts
         .plant_fmu
         .with_file_name(format!("{}.fmu", super::GROUND_MODEL));
@@ -499,17 +488,18 @@ pub fn write_ssp(out: &Path, opts: &WriteOptions) -> Result<Written, String> {
             ground_fmu.display()
         )
     })?;
-    if let Some(b) = &opts.benchmark {
-        let mut csv = String::from("time,ag\n");
-        for (k, a) in b.ag.iter().enumerate() {
-            csv.push_str(&format!(
-                "{},{}\n",
-                real_text(k as f64 * b.h)?,
-                real_text(*a)?
-            ));
-        }
-        ground = with_entry(&ground, "resources/ground_motion.csv", csv.as_bytes())
-            .map_err(|e| format!("{}: {e}", ground_fmu.display()))?;
+    // (a benchmark's: its samples as run; `--motion RECORD`'s: the record on its own time axis)
+    let record = match (&opts.benchmark, &opts.motion) {
+        (Some(b), _) => Some(crate::motion::record_csv(b.h, &b.ag)?),
+        (None, Some(m)) => m.record_csv.clone(),
+        (None, None) => None,
+    };
+    if let Some(csv) = record {
+        ground = crate::archive::with_entries(
+            &ground,
+            &[("resources/ground_motion.csv", csv.as_bytes())],
+        )
+        .map_err(|e| format!("{}: {e}", ground_fmu.display()))?;
         files.push((GROUND_MOTION_CSV.to_string(), csv.into_bytes(), true));
     }
     files.push((GROUND_SOURCE.to_string(), ground, false));
