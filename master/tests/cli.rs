@@ -408,6 +408,27 @@ fn options_of_the_built_in_excitations_and_of_csv_files_are_refused_with_a_recor
             "{command}: {err}"
         );
     }
+    // The archive's default excitation lasts the stop time; the GroundMotion FMU written for it
+    // likewise.
+    for args in [
+        &["ssp", "write", "--stop-time", "4", "--out", out][..],
+        &[
+            "ground-motion",
+            "--motion",
+            "kanai-tajimi",
+            "--duration",
+            "4",
+            "--out",
+            out,
+        ],
+    ] {
+        let (code, _, err) = cosim(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(
+            err.contains("--duration 4: the Kanai-Tajimi excitation needs duration > 4 s"),
+            "{args:?}: {err}"
+        );
+    }
 }
 
 /// Each option of each command and how it takes effect: used by the run (what it sets), or
