@@ -369,8 +369,9 @@ pub fn parse_connection(s: &str) -> Result<(bool, Connection), String> {
 
 /// The plant-controller connections of SPEC section 4 for an N-story structure, with the
 /// controller's output `to_plant` ("v", or "f_d" / "f_sa" into `f_act` for the ideal cases).
-/// The controller gets the states x[i], xd[i] (full-state feedback), the measured force (`f`, in
-/// the ideal cases `f_total`), and the absolute floor accelerations a[i] (what its Kalman filter reads with `feedback = kalman`,
+/// The controller gets the states `x[i]`, `xd[i]` (full-state feedback), the measured force (`f`,
+/// in the ideal cases `f_total`), and the absolute floor accelerations `a[i]` (what its Kalman
+/// filter reads with `feedback = kalman`,
 /// SPEC section 7), so either feedback runs on the same connections.
 pub fn standard_connections(n: usize, ideal: Option<&str>) -> (Vec<Connection>, Vec<Connection>) {
     let mut to_ctrl: Vec<Connection> = (1..=n)
@@ -446,7 +447,7 @@ impl Steps {
     }
 
     /// t_k: k h, or on the nanosecond grid (k h) ns converted as libcosim's
-    /// `to_double_time_point` does (a duration<double> cast: the count divided by 1e9).
+    /// `to_double_time_point` does (a `duration<double>` cast: the count divided by 1e9).
     pub fn time(&self, k: usize) -> f64 {
         match self.h_ns {
             None => k as f64 * self.h,

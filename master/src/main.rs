@@ -1,6 +1,10 @@
 //! `cosim`: the project's co-simulation command line. It parses the arguments and calls the
 //! library module of each command.
 
+// The doc comments here are clap's help text, printed verbatim: escaping `[s]` or `<stem>` for
+// rustdoc would put the backslashes into `cosim --help`.
+#![allow(rustdoc::broken_intra_doc_links, rustdoc::invalid_html_tags)]
+
 use clap::{Args, Parser, Subcommand};
 use master::cosim::{Steps, TimeGrid, Value};
 use master::motion::{self, MotionRequest, MotionSource};

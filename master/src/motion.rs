@@ -30,9 +30,9 @@ pub struct MotionInfo {
     /// Where it comes from (citation and file, or how it is generated).
     pub source: String,
     /// Sample step of the record (of a built-in excitation: the step it is generated at) on its
-    /// own time axis, before time scaling [s].
+    /// own time axis, before time scaling \[s\].
     pub record_dt: f64,
-    /// Duration of the record on its own time axis [s].
+    /// Duration of the record on its own time axis \[s\].
     pub record_duration: f64,
     /// PGA of the record before any scaling [m/s2].
     pub record_pga: f64,
@@ -42,9 +42,9 @@ pub struct MotionInfo {
     pub pga_target: Option<f64>,
     /// `--pga`: the factor the samples were multiplied by.
     pub pga_factor: Option<f64>,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub step: f64,
-    /// Duration as run, (samples - 1) x step [s].
+    /// Duration as run, (samples - 1) x step \[s\].
     pub duration: f64,
     /// PGA as run, of the samples at the communication points [m/s2].
     pub pga: f64,
@@ -126,11 +126,11 @@ pub struct MotionRequest<'a> {
     /// Of the acceleration column of a CSV file.
     pub unit: AccelUnit,
     pub pga: Option<f64>,
-    /// Of the built-in excitations, on their own time axis [s].
+    /// Of the built-in excitations, on their own time axis \[s\].
     pub duration: f64,
     pub seed: u64,
     pub rms: f64,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub h: f64,
     /// The time axis is multiplied by this (1: as recorded; 0.2: five times faster); the
     /// acceleration is unchanged.

@@ -249,7 +249,7 @@ pub struct StudyConfig {
     pub stories: usize,
     /// Ground acceleration at the communication points [m/s2].
     pub ag: Vec<f64>,
-    /// Communication step [s].
+    /// Communication step \[s\].
     pub h: f64,
     /// Extra plant parameters for every case (applied before the case's own).
     pub plant_parameters: Vec<(String, Value)>,

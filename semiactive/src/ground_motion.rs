@@ -48,9 +48,9 @@ pub struct MotionSpec {
     pub seed: u64,
     /// RMS of a built-in excitation [m/s2].
     pub rms: f64,
-    /// Duration of a built-in excitation on its own time axis [s].
+    /// Duration of a built-in excitation on its own time axis \[s\].
     pub duration: f64,
-    /// The step of the samples as run [s] (a built-in excitation is generated at
+    /// The step of the samples as run \[s\] (a built-in excitation is generated at
     /// step / time_scale).
     pub step: f64,
     /// The time axis is multiplied by this; the accelerations are unchanged.

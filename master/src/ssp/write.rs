@@ -22,10 +22,10 @@ pub struct WriteOptions {
     pub plant_parameters: Vec<(String, Value)>,
     /// Likewise for the controller (like `--ctrl`).
     pub controller_parameters: Vec<(String, Value)>,
-    /// DefaultExperiment stopTime [s].
+    /// DefaultExperiment stopTime \[s\].
     pub stop_time: f64,
     /// The GroundMotion element's motion (`cosim ssp write --motion`); `None`: the study's
-    /// default, a Kanai-Tajimi excitation over the stop time ([`study_ground`]).
+    /// default, a Kanai-Tajimi excitation over the stop time (`study_ground`).
     pub motion: Option<FmuMotion>,
     /// Write the parameter sets of this benchmark's cases instead of the study's (the FMUs
     /// should be the benchmark's), and its ground motion as `resources/ground_motion.csv`.
@@ -36,7 +36,7 @@ pub struct WriteOptions {
 #[derive(Clone, Debug)]
 pub struct BenchmarkSets {
     pub benchmark: &'static crate::benchmark::Benchmark,
-    /// The ground acceleration at the communication points [m/s2], and the step [s].
+    /// The ground acceleration at the communication points \[m/s2\], and the step \[s\].
     pub ag: Vec<f64>,
     pub h: f64,
 }
