@@ -40,14 +40,15 @@ fn generated_csv() -> String {
     )
     .unwrap();
     let mut s = String::from("time,disp,vel,volt,force\n");
-    for i in 0..rec.len() {
+    assert_eq!(f.len(), rec.len());
+    for (i, force) in f.iter().enumerate() {
         s.push_str(&format!(
             "{},{},{},{},{}\n",
             rec.t[i],
             rec.x[i] * 100.0,
             rec.xd[i] * 100.0,
             rec.v[i],
-            f[i]
+            force
         ));
     }
     s

@@ -127,6 +127,10 @@ fn named_ssv_from_archive(
     ))
 }
 
+/// One ParameterBinding: its source (the .ssv entry or "inline"), its parameter set's name and
+/// its parameters.
+type BindingGroup = (String, String, Vec<(String, Value)>);
+
 /// The parameters of the ParameterBindings of `el` (names with the binding's prefix prepended).
 /// Where the bindings are parameter sets of different names (the archive's components bind one
 /// set per study case), only those named `set` apply, or without one those of the first
@@ -139,7 +143,7 @@ fn bindings(
     set: Option<&str>,
 ) -> Result<Vec<(String, Value)>, String> {
     let what = format!("{}: {ssd}", ssp.display());
-    let mut groups: Vec<(String, String, Vec<(String, Value)>)> = Vec::new();
+    let mut groups: Vec<BindingGroup> = Vec::new();
     let Some(bs) = elem(el, NS_SSD, "ParameterBindings") else {
         return Ok(Vec::new());
     };
