@@ -2,7 +2,7 @@
 //! [`TestInstance`], the harness every FMU crate's tests drive their model with.
 //!
 //! The logger is fmi-sys's C `callback_logger_handler` (a real variadic C function, which stable
-//! Rust cannot define), which formats the message and hands it to the `log` crate; [`Collector`]
+//! Rust cannot define), which formats the message and hands it to the `log` crate; `Collector`
 //! records every message by instance name so a test can assert what the FMU said.
 
 use crate::types::*;

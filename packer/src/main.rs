@@ -2,6 +2,10 @@
 //! target/fmu/). A platform whose tool chain is missing is left out with a warning, except in CI
 //! (`CI=true`), where that is an error.
 
+// The doc comments here are clap's help text, printed verbatim: escaping `<repo>` for rustdoc
+// would put the backslashes into `pack --help`.
+#![allow(rustdoc::invalid_html_tags)]
+
 use clap::Parser;
 use packer::{packages_of, shipped_fmus, Platform, CONTROLLER, PLANT, PLATFORMS};
 use std::path::PathBuf;

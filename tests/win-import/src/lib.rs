@@ -10,15 +10,15 @@ use fmi::schema::fmi2::{Causality, ScalarVariableElement};
 use fmi::traits::FmiImport;
 use std::path::Path;
 
-/// The communication step of both runs [s] (the experiment's 1 kHz).
+/// The communication step of both runs \[s\] (the experiment's 1 kHz).
 pub const STEP: f64 = 1e-3;
 
 /// The controller's `feedback` parameter in the closed loop.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Feedback {
-    /// The controller's default: the plant's x[i], xd[i].
+    /// The controller's default: the plant's `x[i]`, `xd[i]`.
     FullState,
-    /// The Kalman estimate from a[i] and x[1] (exercises the estimator's design and its
+    /// The Kalman estimate from `a[i]` and `x[1]` (exercises the estimator's design and its
     /// matrix exponential).
     Kalman,
 }
@@ -222,9 +222,9 @@ pub fn plant_alone(plant_fmu: &Path, ag: &[f64]) -> Result<Run, String> {
 }
 
 /// The closed loop with both FMUs' defaults but the controller's `feedback`, in the order of SPEC
-/// section 4: at t_k set ag on the plant, set the controller's x[i], xd[i], a[i], f_meas from the
-/// plant's outputs, set the plant's v from the controller's, record (t_k, ag, every Real output of
-/// both), then doStep the plant and the controller.
+/// section 4: at t_k set ag on the plant, set the controller's `x[i]`, `xd[i]`, `a[i]`, f_meas
+/// from the plant's outputs, set the plant's v from the controller's, record (t_k, ag, every Real
+/// output of both), then doStep the plant and the controller.
 pub fn closed_loop(
     plant_fmu: &Path,
     controller_fmu: &Path,
