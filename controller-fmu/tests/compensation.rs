@@ -1,14 +1,18 @@
 //! The delayed controller's delay compensation (issue 14, `delayCompensation`): against the
-//! plant itself (semiactive, the controller's design model, no damper, ag = 0, driven by
-//! actuator force pulses held over the steps), the compensated delayed controller's f_d
-//! published at t_(k+1) is the feedthrough controller's f_d from the true states at t_(k+1), to
-//! the plant integrator's tolerance; the uncompensated one is a step late. No effect with direct
+//! plant itself (semiactive, the controller's design model, no damper, driven by actuator force
+//! pulses held over the steps; ag = 0, or a constant 0.5 m/s2 from t = 0.1 s), the compensated
+//! delayed controller's f_d published at t_(k+1) is the feedthrough controller's f_d from the
+//! true states at t_(k+1), to the plant integrator's tolerance (under the ground-acceleration
+//! step once two samples after it exist: the held ag_hat is the step's); the uncompensated one
+//! is a step late, and a prediction with ag = 0 misses the step. No effect with direct
 //! feedthrough; no allocation in doStep; a step the Kalman filter cannot be sampled with leaves
 //! the outputs of t_k.
 
 use fmi2_export::types::*;
 use mr_damper_controller::*;
 use semiactive::damper::Damper;
+use semiactive::design_model::state_matrix;
+use semiactive::kalman::{force_input, zero_order_hold, StatePredictor};
 use semiactive::plant::{
     IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
 };
@@ -31,9 +35,26 @@ fn pulse(k: usize) -> f64 {
     }
 }
 
+/// The ground acceleration step: 0.5 m/s2 over [t_k, t_k+1] from t = 0.1 s (k = 100) on.
+const AG_STEP: f64 = 0.5;
+const AG_FROM: usize = 100;
+
+fn ag_step(k: usize) -> f64 {
+    if k >= AG_FROM {
+        AG_STEP
+    } else {
+        0.0
+    }
+}
+
 /// The plant's measurements at each t_k (x, xd, a, f_meas = f_total = f_act), from 5 mm of
 /// isolation-layer displacement at rest, ag = 0, with the default integrator tolerances.
 fn plant_run() -> Vec<[f64; 13]> {
+    plant_run_with(|_| 0.0)
+}
+
+/// As [`plant_run`] with the ground acceleration `ag(k)` held over [t_k, t_k+1].
+fn plant_run_with(ag: impl Fn(usize) -> f64) -> Vec<[f64; 13]> {
     let building = StructureFile::four_story_lab().building().unwrap();
     let mut plant = IsolatedPlant::new(PlantConfig {
         building,
@@ -52,7 +73,7 @@ fn plant_run() -> Vec<[f64; 13]> {
     (0..=STEPS)
         .map(|k| {
             let u = PlantInputs {
-                ag: 0.0,
+                ag: ag(k),
                 v: 0.0,
                 f_act: pulse(k),
             };
@@ -94,13 +115,36 @@ fn configure(c: &Ctrl, force_law: i32, compensated: bool) {
 
 /// Largest |a_k - b_k| over k >= 1, relative to the peak |b|.
 fn worst(a: &[f64], b: &[f64]) -> f64 {
+    worst_but(a, b, &[])
+}
+
+/// [`worst`] over k >= 1 but the samples `skip`.
+fn worst_but(a: &[f64], b: &[f64], skip: &[usize]) -> f64 {
     let peak = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     assert!(peak > 1.0, "the law asks for a force: peak {peak} N");
     a.iter()
         .zip(b)
+        .enumerate()
         .skip(1)
-        .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+        .filter(|(k, _)| !skip.contains(k))
+        .fold(0.0f64, |m, (_, (x, y))| m.max((x - y).abs()))
         / peak
+}
+
+/// The samples with x, xd at t_k (k >= 1) replaced by the prediction with ag = 0 from t_k-1,
+/// Phi s + gamma f_meas (the compensation before ag_hat; nalgebra's exponential of the
+/// four-story design model).
+fn predicted_with_ag_zero(samples: &[[f64; 13]]) -> Vec<[f64; 13]> {
+    let building = StructureFile::four_story_lab().building().unwrap();
+    let (phi, gamma) = zero_order_hold(&state_matrix(&building), &force_input(&building), H);
+    let mut out = samples.to_vec();
+    for k in 1..samples.len() {
+        let (s, f) = (&samples[k - 1][..8], samples[k - 1][12]);
+        for i in 0..8 {
+            out[k][i] = (0..8).map(|j| phi[(i, j)] * s[j]).sum::<f64>() + gamma[i] * f;
+        }
+    }
+    out
 }
 
 #[test]
@@ -118,10 +162,85 @@ fn the_compensated_f_d_is_the_feedthrough_f_d_of_the_true_state_at_the_next_samp
         let (with, without) = (f_d_run(&compensated, &samples), f_d_run(&late, &samples));
         let (e_with, e_without) = (worst(&with, &truth), worst(&without, &truth));
         println!("{name}: compensated {e_with:.2e}, uncompensated {e_without:.2e} of peak f_d");
-        // Measured: 5.2e-12 (H-infinity) and 3.6e-12 (LQR) of peak f_d with the plant's
-        // default tolerances (1e-10); a step late 7.9e-2 / 4.9e-2.
+        // Measured: 6.0e-12 (H-infinity) and 3.7e-12 (LQR) of peak f_d with the plant's
+        // default tolerances (1e-10; 5.2e-12 / 3.6e-12 with ag = 0 held); a step late
+        // 7.9e-2 / 4.9e-2.
         assert!(e_with < 1e-9, "{name}: {e_with:e}");
         assert!(e_without > 1e-3, "{name}: {e_without:e}");
+    }
+}
+
+#[test]
+fn under_a_ground_acceleration_step_the_held_ag_hat_makes_the_prediction_exact_again() {
+    let samples = plant_run_with(ag_step);
+    // The prediction published at t_101 was made at t_100 with the miss of [t_99, t_100] (ag 0):
+    // the one sample that cannot know the step.
+    let blind = [AG_FROM + 1];
+    for (law, name) in [(1, "hinf"), (2, "lqr")] {
+        let normal = Ctrl::instantiate(&format!("ag-truth-{name}"));
+        let compensated = delayed(&format!("ag-compensated-{name}"));
+        configure(&normal, law, false);
+        configure(&compensated, law, true);
+        let truth = f_d_run(&normal, &samples);
+        let with = f_d_run(&compensated, &samples);
+        let e_with = worst_but(&with, &truth, &blind);
+        let e_blind = (with[AG_FROM + 1] - truth[AG_FROM + 1]).abs();
+        println!("{name}: ag step, compensated {e_with:.2e} of peak f_d, at t_101 {e_blind:.2e} N");
+        // Measured: 6.1e-12 (H-infinity) / 3.7e-12 (LQR) of peak f_d; at t_101 10 N / 1.7e-2 N.
+        assert!(e_with < 1e-9, "{name}: {e_with:e}");
+        assert!(
+            e_blind > 1e-3,
+            "{name}: the step is not seen at t_101: {e_blind:e}"
+        );
+    }
+    // The ag = 0 prediction of the same states through the LQR law (static: f_d = f_d(state)):
+    // it misses gamma_ag 0.5 m/s2 at every step after the step.
+    let lqr_truth = {
+        let c = Ctrl::instantiate("ag-truth-lqr-2");
+        configure(&c, 2, false);
+        f_d_run(&c, &samples)
+    };
+    let ag_zero = Ctrl::instantiate("ag-zero-lqr");
+    configure(&ag_zero, 2, false);
+    let ag_zero = f_d_run(&ag_zero, &predicted_with_ag_zero(&samples));
+    let e_zero = worst_but(&ag_zero, &lqr_truth, &blind);
+    let e_zero_before = worst_but(&ag_zero[..=AG_FROM], &lqr_truth[..=AG_FROM], &[]);
+    println!(
+        "lqr: prediction with ag = 0 {e_zero:.2e} of peak f_d, before the step {e_zero_before:.2e}"
+    );
+    assert!(
+        e_zero_before < 1e-9,
+        "the ag = 0 prediction before the step: {e_zero_before:e}"
+    );
+    // Measured: 3.5e-4 of peak f_d (5.6e-13 before the step).
+    assert!(e_zero > 1e-6, "ag = 0 under the step: {e_zero:e}");
+}
+
+#[test]
+fn the_held_ground_acceleration_is_zero_without_and_the_step_with_it() {
+    // semiactive's predictor on the plant's full states: ag_hat = 0 to round-off with ag = 0,
+    // 0.5 m/s2 from the second sample after the step.
+    let building = StructureFile::four_story_lab().building().unwrap();
+    for (ag, name) in [(0.0, "ag = 0"), (AG_STEP, "ag step")] {
+        let samples = plant_run_with(|k| if k >= AG_FROM { ag } else { 0.0 });
+        let mut p = StatePredictor::new(&building);
+        let mut worst_before = 0.0f64;
+        let mut worst_after = 0.0f64;
+        for (k, s) in samples.iter().enumerate() {
+            p.predict(&s[..4], &s[4..8], s[12], H);
+            // ag_hat(k) from the miss over [t_k-1, t_k], which held ag(k-1).
+            let expected = if k >= AG_FROM + 1 { ag } else { 0.0 };
+            let e = (p.ag_hat() - expected).abs();
+            if k <= AG_FROM {
+                worst_before = worst_before.max(e);
+            } else {
+                worst_after = worst_after.max(e);
+            }
+        }
+        println!("{name}: |ag_hat - ag| before {worst_before:.2e}, after {worst_after:.2e} m/s2");
+        // Measured: 6.1e-11 before, 2.5e-10 m/s2 after t_100, with ag = 0 and with the step (the
+        // plant integrator's 1e-10 tolerances over h = 1 ms, divided by about h)
+        assert!(worst_before < 1e-9 && worst_after < 1e-9, "{name}");
     }
 }
 
@@ -189,5 +308,49 @@ fn a_step_the_kalman_filter_cannot_take_leaves_the_outputs_of_t_k() {
             "{said:?}"
         );
         assert_eq!(c.outputs(), before, "compensated {compensated}");
+    }
+}
+
+#[test]
+fn the_fmu_state_carries_what_the_held_ground_acceleration_needs() {
+    // Under the ground-acceleration step: a fresh instance restored from the serialized state
+    // repeats the run bit for bit only if the state holds the previous prediction (else its
+    // first ag_hat would be 0).
+    let samples = plant_run_with(ag_step);
+    for feedback in [0, 1] {
+        let run = |c: &Ctrl, from: usize, to: usize| -> Vec<f64> {
+            let vrs = input_vrs(c);
+            let mut all = Vec::new();
+            for (k, s) in samples.iter().enumerate().take(to).skip(from) {
+                set_all(c, &vrs, s);
+                all.extend(c.outputs());
+                assert_eq!(c.step(k as f64 * H, H), fmi2OK);
+            }
+            all
+        };
+        let c = delayed(&format!("state-{feedback}"));
+        configure(&c, 1, true);
+        assert_eq!(c.set_int("feedback", feedback), fmi2OK);
+        c.init();
+        run(&c, 0, 150);
+        let mut s = c.get_fmu_state();
+        let bytes = c.serialize(s);
+        let first = run(&c, 150, 300);
+        assert_eq!(unsafe { fmi2SetFMUstate(c.c, s) }, fmi2OK);
+        assert_eq!(run(&c, 150, 300), first, "feedback {feedback}: set state");
+        let fresh = delayed(&format!("state-fresh-{feedback}"));
+        configure(&fresh, 1, true);
+        assert_eq!(fresh.set_int("feedback", feedback), fmi2OK);
+        fresh.init();
+        let mut t = fresh.restore(&bytes);
+        assert_eq!(
+            run(&fresh, 150, 300),
+            first,
+            "feedback {feedback}: fresh instance"
+        );
+        unsafe {
+            fmi2FreeFMUstate(fresh.c, &mut t);
+            fmi2FreeFMUstate(c.c, &mut s);
+        }
     }
 }

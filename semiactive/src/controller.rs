@@ -210,8 +210,8 @@ pub struct MrDamperController {
     v_prev: f64,
     /// The Kalman estimator (with [`Feedback::Kalman`]).
     estimator: Option<CurrentEstimator>,
-    /// The state prediction of the delay compensation with full-state feedback (with Kalman
-    /// feedback the estimator's x(k+1|k) is the prediction).
+    /// The state prediction of the delay compensation (from the inputs with full-state feedback,
+    /// from x(k|k) with Kalman feedback).
     predictor: Option<StatePredictor>,
 }
 
@@ -257,7 +257,8 @@ impl MrDamperController {
                 Some(d.current_estimator())
             }
         };
-        let predictor = (config.delay_compensation && estimator.is_none())
+        let predictor = config
+            .delay_compensation
             .then(|| StatePredictor::new(&config.design_model));
         Ok(MrDamperController {
             config,
@@ -339,20 +340,18 @@ impl MrDamperController {
     }
 
     /// The delay compensation's states (None without it): after [`MrDamperController::advance`]
-    /// from t_k, the design model's state predicted at t_k + h from the states at t_k (the inputs,
-    /// or x(k|k)) with the damper force held at f_meas(t_k) and the ground acceleration at its
-    /// expectation 0: with Kalman feedback the estimator's x(k+1|k), with full state the same
-    /// sampled model ([`StatePredictor`]).
+    /// from t_k, the design model's state predicted at t_k + h from the states s_k at t_k (the
+    /// inputs, or x(k|k)) with the damper force held at f_meas(t_k) and the ground acceleration
+    /// held at the ag_hat the miss of the previous prediction implies ([`StatePredictor`]; with
+    /// Kalman feedback the estimator's own x(k+1|k) + gamma_ag ag_hat).
     pub fn predicted_states(&self) -> Option<(&[f64], &[f64])> {
-        if !self.config.delay_compensation {
-            return None;
-        }
         let n = self.stories();
-        match (&self.estimator, &self.predictor) {
-            (Some(e), _) => Some(e.estimate().split_at(n)),
-            (None, Some(p)) => Some(p.predicted().split_at(n)),
-            (None, None) => None,
-        }
+        self.predictor.as_ref().map(|p| p.predicted().split_at(n))
+    }
+
+    /// The delay compensation's predictor (None without it).
+    pub fn predictor(&self) -> Option<&StatePredictor> {
+        self.predictor.as_ref()
     }
 
     /// All outputs with the laws acting on the states (x, xd) (the inputs' own, the estimate, or
@@ -413,12 +412,15 @@ impl MrDamperController {
             filter.step_parts(x, xd, x_w);
         }
         self.voltage.update(xd[0], v_act, u.f_meas, h);
+        // The compensation's prediction from the states the laws used (x(k|k) with Kalman): the
+        // estimator's x(k+1|k) (the same Phi and gamma) plus gamma_ag ag_hat, the estimator itself
+        // left as designed (ag white, zero mean).
+        if let Some(p) = &mut self.predictor {
+            p.predict(x, xd, u.f_meas, h);
+        }
         // Last: the laws above used x(k|k); the prediction x(k+1|k) holds f_meas over the step.
         if let Some(e) = &mut self.estimator {
             e.predict(u.f_meas);
-        }
-        if let Some(p) = &mut self.predictor {
-            p.predict(u.x, u.xd, u.f_meas, h);
         }
         self.v_prev = v_command;
         Ok(())
@@ -434,15 +436,22 @@ impl MrDamperController {
         if let Some(e) = &mut self.estimator {
             e.reset();
         }
+        if let Some(p) = &mut self.predictor {
+            p.reset();
+        }
     }
 
-    /// The internal state as a flat vector: [x_w, voltage-law state, v_prev, x_hat (Kalman)].
+    /// The internal state as a flat vector: [x_w, voltage-law state, v_prev, x_hat (Kalman),
+    /// the previous prediction (delay compensation)].
     pub fn state(&self, out: &mut Vec<f64>) {
         out.extend_from_slice(self.force_law.filter_state());
         out.extend_from_slice(&self.voltage.state());
         out.push(self.v_prev);
         if let Some(e) = &self.estimator {
             e.state(out);
+        }
+        if let Some(p) = &self.predictor {
+            p.state(out);
         }
     }
 
@@ -453,6 +462,7 @@ impl MrDamperController {
                 .estimator
                 .as_ref()
                 .map_or(0, CurrentEstimator::state_len)
+            + self.predictor.as_ref().map_or(0, StatePredictor::state_len)
     }
 
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
@@ -473,8 +483,16 @@ impl MrDamperController {
         if let ForceLawState::Hinf { x_w, .. } = &mut self.force_law {
             x_w.copy_from_slice(&s[..nw]);
         }
+        let ne = self
+            .estimator
+            .as_ref()
+            .map_or(0, CurrentEstimator::state_len);
+        let np = nw + FIXED_STATE + ne;
         if let Some(e) = &mut self.estimator {
-            e.set_state(&s[nw + FIXED_STATE..])?;
+            e.set_state(&s[nw + FIXED_STATE..np])?;
+        }
+        if let Some(p) = &mut self.predictor {
+            p.set_state(&s[np..])?;
         }
         self.v_prev = s[nw + VOLTAGE_STATE_LEN];
         Ok(())

@@ -222,7 +222,7 @@ impl KalmanDesign {
         let a = state_matrix(building);
         let m1 = building.m[0];
         let b = force_input(building);
-        let e = DVector::from_fn(2 * n, |i, _| if i < n { 0.0 } else { -1.0 });
+        let e = ground_input(building);
         let p = sensors.len();
         let mut c = DMatrix::zeros(p, 2 * n);
         let mut d = DVector::zeros(p);
@@ -559,20 +559,42 @@ pub fn zero_order_hold(a: &DMatrix<f64>, b: &DVector<f64>, h: f64) -> (DMatrix<f
     (phi, gamma)
 }
 
-/// The one-step state prediction of the delayed controller's compensation with full-state
-/// feedback: x_p(k+1) = Phi x_p(k) + gamma f_k, the design model sampled with the step h
+/// e (2N) of the design model's ground acceleration input: every floor's -m_i ag, so -1 in each
+/// velocity row (x_p' = A x_p + b f + e ag; the influence vector).
+pub fn ground_input(building: &ShearBuilding) -> DVector<f64> {
+    let n = building.stories();
+    DVector::from_fn(2 * n, |i, _| if i < n { 0.0 } else { -1.0 })
+}
+
+/// The one-step state prediction of the delayed controller's compensation:
+/// s(k+1|k) = Phi s_k + gamma_f f_k + gamma_ag ag_hat(k), the design model sampled with the step h
 /// ([`zero_order_hold`], the sampled Kalman filter's Phi and gamma), the damper force held at its
-/// sample and the ground acceleration at its expectation 0. Sampled when a step size is first
-/// seen or changes by more than [`SAME_STEP`] (allocates once), allocation-free otherwise.
+/// sample and the ground acceleration held at ag_hat(k), the one the miss of the previous
+/// prediction implies: e = s_k - (Phi s_(k-1) + gamma_f f_(k-1)), ag_hat the weighted
+/// least-squares solution of gamma_ag ag_hat = e (see [`StatePredictor::predict`]). ag_hat = 0 at the first step and
+/// after a step-size change (no previous prediction over the same step). Sampled when a step size
+/// is first seen or changes by more than [`SAME_STEP`] (allocates once), allocation-free
+/// otherwise.
 #[derive(Clone, Debug)]
 pub struct StatePredictor {
     a: DMatrix<f64>,
     b: DVector<f64>,
-    /// The step Phi and gamma are for (NaN: none yet).
+    e: DVector<f64>,
+    /// The step Phi and the gammas are for (NaN: none yet).
     h: f64,
     phi: DMatrix<f64>,
     gamma: DVector<f64>,
+    gamma_ag: DVector<f64>,
+    /// W gamma_ag: the rows of floors 2..N (all rows for one story), see [`StatePredictor::predict`].
+    weighted_ag: DVector<f64>,
+    /// 1 / (gamma_ag^T W gamma_ag), the least-squares normalization.
+    inv_norm_ag: f64,
     now: DVector<f64>,
+    /// Phi s_k + gamma_f f_k of the last step, the reference of the next step's miss.
+    previous: DVector<f64>,
+    /// The step `previous` was predicted over (0: none, ag_hat = 0 next).
+    previous_h: f64,
+    ag_hat: f64,
     predicted: DVector<f64>,
 }
 
@@ -583,31 +605,126 @@ impl StatePredictor {
         StatePredictor {
             a: state_matrix(building),
             b: force_input(building),
+            e: ground_input(building),
             h: f64::NAN,
             phi: DMatrix::zeros(nx, nx),
             gamma: DVector::zeros(nx),
+            gamma_ag: DVector::zeros(nx),
+            weighted_ag: DVector::zeros(nx),
+            inv_norm_ag: 0.0,
             now: DVector::zeros(nx),
+            previous: DVector::zeros(nx),
+            previous_h: 0.0,
+            ag_hat: 0.0,
             predicted: DVector::zeros(nx),
         }
     }
 
-    /// The prediction over `h` of the state (x, xd) with the force `f` held; read it with
-    /// [`StatePredictor::predicted`].
+    fn same_step(sampled: f64, h: f64) -> bool {
+        (sampled - h).abs() <= SAME_STEP * sampled
+    }
+
+    /// Phi, gamma_f (the sampled Kalman filter's, bit for bit) and gamma_ag for `h` (allocates).
+    fn sample(&mut self, h: f64) {
+        (self.phi, self.gamma) = zero_order_hold(&self.a, &self.b, h);
+        self.gamma_ag = zero_order_hold(&self.a, &self.e, h).1;
+        let n = self.gamma_ag.len() / 2;
+        self.weighted_ag = self.gamma_ag.clone();
+        if n > 1 {
+            self.weighted_ag[0] = 0.0;
+            self.weighted_ag[n] = 0.0;
+        }
+        self.inv_norm_ag = 1.0 / self.weighted_ag.dot(&self.gamma_ag);
+        self.h = h;
+    }
+
+    /// The prediction over `h` of the state s_k = (x, xd) with the force `f` held; read it with
+    /// [`StatePredictor::predicted`]. ag_hat is the least-squares solution of gamma_ag ag_hat = e
+    /// over the rows of floors 2..N (weight 0 on x\[1\], xd\[1\]; all rows with one story): the
+    /// damper acts on floor 1, so its miss holds, besides -ag h, the error of the force held at
+    /// its sample, which is large where the force jumps within a step (a switching voltage law);
+    /// the other floors miss by about -ag h alone. Their entries are about -h in the velocity
+    /// rows and -h^2/2 in the displacement rows, so in effect each upper floor's velocity miss
+    /// counts alike. Measured on the study's trajectories (docs/model.md 3.2): against all rows
+    /// alike, xd\[1\] of the clipped on-off case (f) 1.15 instead of 1.40 of the one-step change
+    /// and xd\[2..4\] 0.03 instead of 0.10, xd\[1\] of (d), (g) 2-9 % worse.
     pub fn predict(&mut self, x: &[f64], xd: &[f64], f: f64, h: f64) {
-        if !((self.h - h).abs() <= SAME_STEP * self.h) {
-            (self.phi, self.gamma) = zero_order_hold(&self.a, &self.b, h);
-            self.h = h;
+        let continues = self.previous_h > 0.0 && Self::same_step(self.previous_h, h);
+        if !Self::same_step(self.h, h) {
+            self.sample(h);
         }
         let n = x.len();
         self.now.as_mut_slice()[..n].copy_from_slice(x);
         self.now.as_mut_slice()[n..].copy_from_slice(xd);
-        self.predicted.gemv(1.0, &self.phi, &self.now, 0.0);
-        self.predicted.axpy(f, &self.gamma, 1.0);
+        self.ag_hat = if continues {
+            // gamma_ag^T e / |gamma_ag|^2, the miss e = s_k - previous formed first (`predicted`
+            // as scratch) so that no cancellation of two large products enters.
+            self.predicted.copy_from(&self.now);
+            self.predicted.axpy(-1.0, &self.previous, 1.0);
+            self.weighted_ag.dot(&self.predicted) * self.inv_norm_ag
+        } else {
+            0.0
+        };
+        self.previous.gemv(1.0, &self.phi, &self.now, 0.0);
+        self.previous.axpy(f, &self.gamma, 1.0);
+        self.previous_h = self.h;
+        self.predicted.copy_from(&self.previous);
+        self.predicted.axpy(self.ag_hat, &self.gamma_ag, 1.0);
     }
 
     /// The last prediction [x; xd] (2N; zeros before any).
     pub fn predicted(&self) -> &[f64] {
         self.predicted.as_slice()
+    }
+
+    /// The ground acceleration the last prediction held [m/s2] (0 before any).
+    pub fn ag_hat(&self) -> f64 {
+        self.ag_hat
+    }
+
+    /// Forget the previous prediction (the next ag_hat is 0; the sampled matrices are kept).
+    pub fn reset(&mut self) {
+        self.previous.fill(0.0);
+        self.previous_h = 0.0;
+        self.ag_hat = 0.0;
+        self.predicted.fill(0.0);
+    }
+
+    /// Length of [`StatePredictor::state`]: the previous prediction (2N) and its step.
+    pub fn state_len(&self) -> usize {
+        self.previous.len() + 1
+    }
+
+    /// [Phi s_k + gamma_f f_k of the last step (2N), its step (0: none)]: what the next ag_hat
+    /// needs (the published prediction is an output, restored with the outputs).
+    pub fn state(&self, out: &mut Vec<f64>) {
+        out.extend_from_slice(self.previous.as_slice());
+        out.push(self.previous_h);
+    }
+
+    /// Set the state [`StatePredictor::state`] wrote (samples the model for its step if needed).
+    pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
+        let nx = self.previous.len();
+        if s.len() != nx + 1 {
+            return Err(format!(
+                "state prediction has {} values, this predictor needs {}",
+                s.len(),
+                nx + 1
+            ));
+        }
+        if s.iter().any(|v| !v.is_finite()) {
+            return Err("state prediction holds a NaN or infinite value".into());
+        }
+        let h = s[nx];
+        if h < 0.0 {
+            return Err(format!("state prediction: step size {h} < 0"));
+        }
+        if h > 0.0 && self.h.to_bits() != h.to_bits() {
+            self.sample(h);
+        }
+        self.previous.copy_from_slice(&s[..nx]);
+        self.previous_h = h;
+        Ok(())
     }
 }
 

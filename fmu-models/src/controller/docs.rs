@@ -54,8 +54,12 @@ computes the laws from the inputs at t_k and publishes them for t_k+1 (a one-sam
 so Jacobi and Gauss-Seidel masters give the same results. With <code>delayCompensation</code> = true it
 publishes instead the laws on the state predicted at t_k+1:</p>
 <pre>
-x_p(k+1|k) = Phi x_p(k) + gamma f_meas(t_k),  Phi = exp(A h), gamma = int_0^h exp(A s) ds b   (ag = 0)
-x_p(k) = [x; xd] (fullState) or x(k|k) (kalman: the prediction is the filter's x(k+1|k));  x_hat, xd_hat = x_p(k+1|k)
+x_p(k+1|k) = Phi x_p(k) + gamma f_meas(t_k) + gamma_ag ag_hat(k)
+Phi = exp(A h), gamma = int_0^h exp(A s) ds b, gamma_ag = int_0^h exp(A s) ds e   (e: -1 on every floor's velocity)
+ag_hat(k) = gamma_ag^T e_k / gamma_ag^T gamma_ag,  e_k = x_p(k) - (Phi x_p(k-1) + gamma f_meas(t_k-1))
+            (the ground acceleration the previous step's miss implies; 0 at the first step and after a step-size change)
+x_p(k) = [x; xd] (fullState) or x(k|k) (kalman: the filter's own x(k+1|k) + gamma_ag ag_hat; the filter is unchanged)
+x_hat, xd_hat = x_p(k+1|k)
 </pre>
 <p>With direct feedthrough (MRDamperController.fmu) the parameter has no effect. A doStep that returns
 fmi2Discard leaves the outputs of t_k.</p>
