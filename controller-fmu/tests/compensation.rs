@@ -229,7 +229,7 @@ fn the_held_ground_acceleration_is_zero_without_and_the_step_with_it() {
         for (k, s) in samples.iter().enumerate() {
             p.predict(&s[..4], &s[4..8], s[12], H);
             // ag_hat(k) from the miss over [t_k-1, t_k], which held ag(k-1).
-            let expected = if k >= AG_FROM + 1 { ag } else { 0.0 };
+            let expected = if k > AG_FROM { ag } else { 0.0 };
             let e = (p.ag_hat() - expected).abs();
             if k <= AG_FROM {
                 worst_before = worst_before.max(e);
