@@ -56,7 +56,8 @@ publishes instead the laws on the state predicted at t_k+1:</p>
 <pre>
 x_p(k+1|k) = Phi x_p(k) + gamma f_meas(t_k) + gamma_ag ag_hat(k)
 Phi = exp(A h), gamma = int_0^h exp(A s) ds b, gamma_ag = int_0^h exp(A s) ds e   (e: -1 on every floor's velocity)
-ag_hat(k) = gamma_ag^T e_k / gamma_ag^T gamma_ag,  e_k = x_p(k) - (Phi x_p(k-1) + gamma f_meas(t_k-1))
+ag_hat(k) = gamma_ag^T W e_k / gamma_ag^T W gamma_ag,  e_k = x_p(k) - (Phi x_p(k-1) + gamma f_meas(t_k-1))
+            (W: 1 on the states of floors 2..N, 0 on x[1], xd[1], where the held damper force's error lands)
             (the ground acceleration the previous step's miss implies; 0 at the first step and after a step-size change)
 x_p(k) = [x; xd] (fullState) or x(k|k) (kalman: the filter's own x(k+1|k) + gamma_ag ag_hat; the filter is unchanged)
 x_hat, xd_hat = x_p(k+1|k)
