@@ -172,7 +172,7 @@ impl MotionArgs {
     }
 }
 
-/// `--time-grid`, of the commands that step one closed loop (`run`, `ssp run`).
+/// `--time-grid`, of the commands that step closed loops on one grid (`run`, `ssp run`, `study`).
 #[derive(Args, Clone)]
 struct GridArgs {
     /// Communication points: exact (t_k = k h, every doStep h) or nanoseconds (OSP libcosim's
@@ -324,6 +324,7 @@ impl FmuArgs {
             plant_parameters: self.plant_parameters()?,
             controller_parameters: ctrl,
             v_max,
+            time_grid: TimeGrid::Exact,
         })
     }
 }
@@ -525,6 +526,8 @@ struct StudyArgs {
     /// (OUT/delay_comparison.csv) and what the compensation recovers (OUT/delay_compensation.csv)
     #[arg(long, conflicts_with = "benchmark")]
     controller_delay: bool,
+    #[command(flatten)]
+    grid: GridArgs,
 }
 
 #[derive(Args)]
@@ -583,7 +586,8 @@ struct SweepArgs {
 enum SspCmd {
     /// Write an .ssp: both FMUs as resources, the SPEC 4 connections, one parameter set per study case
     Write(SspWriteArgs),
-    /// Run an .ssp with this master (the system as bound, a study case, a parameter set or an SSD)
+    /// Run an .ssp with this master (the system as bound, a study case, a parameter set or an SSD),
+    /// the ground motion from its GroundMotion element (--motion M drives the plant in its place)
     Run(SspRunArgs),
 }
 
@@ -862,16 +866,32 @@ fn study(a: StudyArgs) -> Result<(), Failure> {
         let bench = master::benchmark::by_name(name).map_err(usage)?;
         let repo = repo();
         let fmu_dir = master::benchmark::default_fmu_dir(&repo);
-        return master::benchmark::write_benchmark(bench, &repo, &fmu_dir, &a.out, a.decimation)
-            .map(|_| ())
-            .map_err(Failure::from);
+        a.grid.check(bench.h).map_err(usage)?;
+        return master::benchmark::write_benchmark(
+            bench,
+            &repo,
+            &fmu_dir,
+            &a.out,
+            a.decimation,
+            a.grid.time_grid,
+        )
+        .map(|_| ())
+        .map_err(Failure::from);
     }
     a.motion.check().map_err(usage)?;
+    a.grid.check(a.motion.step).map_err(usage)?;
     a.fmus.check(true).map_err(usage)?;
     let cases = parse_cases(&a.cases).map_err(usage)?;
     let plant_parameters = a.fmus.check_owned(&cases)?;
     let m = a.motion.load_checked(None)?;
     println!("{}", m.info.header());
+    // Every case of every run on the grid of --time-grid.
+    let config = |fmus: &FmuArgs| -> Result<StudyConfig, String> {
+        Ok(StudyConfig {
+            time_grid: a.grid.time_grid,
+            ..fmus.study_config(m.ag.clone(), a.motion.step)?
+        })
+    };
     if cases.iter().any(|c| c.has_damper()) {
         println!(
             "Damper of the cases with one: {}",
@@ -887,7 +907,7 @@ fn study(a: StudyArgs) -> Result<(), Failure> {
                 "--controller-delay with --feedback both: run one feedback at a time".to_string(),
             ));
         }
-        let cfg = a.fmus.study_config(m.ag, a.motion.step)?;
+        let cfg = config(&a.fmus)?;
         return Ok(master::study::write_delay_study(
             &cfg,
             &cases,
@@ -901,7 +921,7 @@ fn study(a: StudyArgs) -> Result<(), Failure> {
             feedback: None,
             ..a.fmus.clone()
         };
-        let cfg = fmus.study_config(m.ag, a.motion.step)?;
+        let cfg = config(&fmus)?;
         let full = [(
             "feedback".to_string(),
             Value::Integer(feedback_index("fullState")?),
@@ -920,7 +940,7 @@ fn study(a: StudyArgs) -> Result<(), Failure> {
             a.decimation,
         )?);
     }
-    let cfg = a.fmus.study_config(m.ag, a.motion.step)?;
+    let cfg = config(&a.fmus)?;
     master::study::write_study(&cfg, &cases, &m.name, &a.out, a.decimation)?;
     Ok(())
 }
@@ -1110,30 +1130,112 @@ fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
     Ok(())
 }
 
-fn ssp_run(a: SspRunArgs) -> Result<(), Failure> {
+/// The motion options `ssp run` takes only with `--motion` (the archive's element carries its
+/// own motion otherwise), by clap id.
+const SSP_RUN_MOTION_OPTIONS: [&str; 6] = ["unit", "pga", "duration", "rms", "seed", "time_scale"];
+
+/// `given`: the clap ids of the options given on the command line (not by default).
+fn ssp_run(a: SspRunArgs, given: &[String]) -> Result<(), Failure> {
+    use master::ssp::Ground;
     a.motion.check().map_err(usage)?;
     if let Some(c) = a.case.filter(|&c| Case::from_letter(c).is_none()) {
         return Err(usage(format!("--case {c}: not a study case (a-j)")));
     }
-    a.grid.check(a.motion.step).map_err(usage)?;
-    let m = a.motion.load_checked(None)?;
-    println!("{}", m.info.header());
+    let step_given = given.iter().any(|g| g == "step");
+    if a.motion.motion_given.is_some() || step_given {
+        a.grid.check(a.motion.step).map_err(usage)?;
+    }
     let sel = a
         .case
         .map(String::from)
         .or(a.set)
         .or(a.ssd)
         .unwrap_or_default();
-    let rec = master::ssp::run_ssp_on(&a.ssp, &sel, &m.ag, a.motion.step, a.grid.time_grid)?;
+    let motion = match &a.motion.motion_given {
+        Some(_) => {
+            let m = a.motion.load_checked(None)?;
+            println!("{}", m.info.header());
+            Some(m)
+        }
+        None => {
+            if let Some(id) = SSP_RUN_MOTION_OPTIONS
+                .iter()
+                .find(|id| given.iter().any(|g| g == *id))
+            {
+                return Err(usage(format!(
+                    "--{} is for --motion M, which drives the plant in place of the archive's \
+                     GroundMotion element; without it the element gives the motion as bound in the archive",
+                    id.replace('_', "-")
+                )));
+            }
+            None
+        }
+    };
+    let ground = match &motion {
+        Some(m) => Ground::Samples {
+            ag: &m.ag,
+            h: a.motion.step,
+        },
+        None => Ground::Element {
+            h: step_given.then_some(a.motion.step),
+        },
+    };
+    let run = master::ssp::run_archive(&a.ssp, &sel, ground, a.grid.time_grid)?;
+    let source = match (&motion, &run.element) {
+        (Some(m), None) => m.name.clone(),
+        (Some(m), Some(e)) => {
+            println!("--motion given: the archive's ground-motion element \"{e}\" is left out");
+            m.name.clone()
+        }
+        (None, e) => {
+            let bound: Vec<String> = run
+                .element_parameters
+                .iter()
+                .map(|(n, v)| format!("{n} = {}", value_text(v)))
+                .collect();
+            let e = e.as_deref().unwrap_or("ground");
+            println!(
+                "Ground motion: the archive's element \"{e}\" as bound ({}), at the communication step {} s",
+                bound.join(", "),
+                run.h
+            );
+            format!("element \"{e}\"")
+        }
+    };
+    let rec = run.record;
     create_parent(&a.out)?;
     master::report::write_record_csv(&a.out, &rec, 1)?;
     println!(
-        "{} rows ({}) written to {}",
+        "{} rows ({source}) written to {}",
         rec.rows.len(),
-        m.name,
         a.out.display()
     );
     Ok(())
+}
+
+/// A parameter value as a user writes it.
+fn value_text(v: &Value) -> String {
+    match v {
+        Value::Real(x) => x.to_string(),
+        Value::Integer(i) => i.to_string(),
+        Value::Boolean(b) => b.to_string(),
+    }
+}
+
+/// The clap ids of the options given on the command line of the subcommand at `path` of
+/// `matches` (not those set by default), for the commands whose defaults mean something else.
+fn given_options(matches: &clap::ArgMatches, path: &[&str]) -> Vec<String> {
+    let mut m = matches;
+    for name in path {
+        match m.subcommand_matches(name) {
+            Some(sub) => m = sub,
+            None => return vec![],
+        }
+    }
+    m.ids()
+        .filter(|id| m.value_source(id.as_str()) == Some(clap::parser::ValueSource::CommandLine))
+        .map(|id| id.as_str().to_string())
+        .collect()
 }
 
 fn tune(a: TuneArgs) -> Result<(), Failure> {
@@ -1182,7 +1284,10 @@ fn ground_motion(a: GroundMotionArgs) -> Result<(), Failure> {
 }
 
 fn main() -> ExitCode {
-    let result = match Cli::parse().command {
+    let matches = <Cli as clap::CommandFactory>::command().get_matches();
+    let cli =
+        <Cli as clap::FromArgMatches>::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    let result = match cli.command {
         Command::Plant(a) => plant(a),
         Command::Study(a) => study(a),
         Command::Run(a) => run(a),
@@ -1192,7 +1297,7 @@ fn main() -> ExitCode {
         } => ssp_write(a),
         Command::Ssp {
             cmd: SspCmd::Run(a),
-        } => ssp_run(a),
+        } => ssp_run(a, &given_options(&matches, &["ssp", "run"])),
         Command::Tune(a) => tune(a),
         Command::Fit(a) => fit(a),
         Command::GroundMotion(a) => ground_motion(a),

@@ -280,6 +280,10 @@ const REFUSED: &[(&[&str], &str)] = &[
     (&["sweep", "--sweep-param", "damperModel=1,2"], "--sweep-param damperModel"),
     (&["ssp", "write", "--ctrl", "vConst=1"], "--ctrl vConst: the cases (c), (e)"),
     (&["ssp", "write", "--stop-time", "0"], "--stop-time 0"),
+    (
+        &["study", "--time-grid", "nanoseconds", "--step", "1.0000000005e-3"],
+        "--time-grid nanoseconds --step 0.0010000000005: the step 0.0010000000005 s is not a whole number of nanoseconds",
+    ),
     (&["tune", "--ctrl", "rho=0.1"], "--ctrl rho: tune sets it from its grid"),
     (&["tune", "--ctrl", "voltageLaw=1"], "--ctrl voltageLaw"),
     (&["tune", "--rho", "0,0.1"], "--rho 0"),
@@ -311,6 +315,15 @@ const REFUSED_OTHERS: &[(&[&str], &str)] = &[
         "--case k: not a study case",
     ),
     (&["ssp", "run", "/no/such.ssp", "--pga", "nan"], "--pga NaN"),
+    // the archive's GroundMotion element carries the motion: scaling it is for --motion M
+    (
+        &["ssp", "run", "/no/such.ssp", "--pga", "3"],
+        "--pga is for --motion M",
+    ),
+    (
+        &["ssp", "run", "/no/such.ssp", "--time-scale", "0.5"],
+        "--time-scale is for --motion M",
+    ),
     (
         &[
             "ssp",
@@ -458,7 +471,8 @@ const OPTIONS: &[(&str, &[&str])] = &[
     // fmu: loaded; voltage: the constant v; out: the CSV
     ("plant", &["--fmu", "--voltage"]),
     // benchmark: conflicts with the options it sets (clap); cases, decimation: the study
-    // controller-delay: the cases again with the delayed controller
+    // controller-delay: the cases again with the delayed controller; time-grid: checked against
+    // --step (and a benchmark's step)
     (
         "study",
         &[
@@ -466,6 +480,7 @@ const OPTIONS: &[(&str, &[&str])] = &[
             "--cases",
             "--decimation",
             "--controller-delay",
+            "--time-grid",
         ],
     ),
     // connect: the connections; record: the columns; time-grid: checked against --step

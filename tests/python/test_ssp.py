@@ -3,9 +3,9 @@
 The archive is written by `cosim ssp write` from the packed
 FMUs in target/fmu. The same archive is then run
 
-* by the Rust master (`cosim ssp run --case X`, SPEC 4 order through master::ssp::run_ssp),
-  on the archive's own ground motion (`--motion kanai-tajimi --seed 1 --rms 0.5`, what its
-  GroundMotion element gives; it starts at ag(0) = 0), and
+* by the Rust master (`cosim ssp run --case X`, SPEC 4 order through master::ssp::run_archive),
+  on the archive's own ground motion (its GroundMotion element as the case binds it: Kanai-Tajimi,
+  seed 1, 0.5 m/s2 RMS over the stop time; it starts at ag(0) = 0), and
 * by `fmpy.ssp.simulation.simulate_ssp`, whose GroundMotion element drives plant.ag.
 
 What FMPy 0.3.32's simulate_ssp does, and how the comparison accounts for it:
@@ -109,10 +109,8 @@ _fmpy: dict = {}
 def rust_run(work, case: str) -> np.ndarray:
     if case not in _rust:
         out = work["dir"] / f"rust_{case}.csv"
-        # (the record sets the duration; cosim refuses --duration with a record)
-        # The motion of the archive's GroundMotion element (study_ground in ssp/write.rs).
-        run_example("run", str(work["ssp"]), "--case", case, "--motion", "kanai-tajimi", "--seed", "1",
-                    "--rms", "0.5", "--duration", str(DURATION), "--step", str(H), "--out", str(out))
+        # The archive as it is: its GroundMotion element gives the motion, at its sampleStep H.
+        run_example("run", str(work["ssp"]), "--case", case, "--out", str(out))
         _rust[case] = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
     return _rust[case]
 

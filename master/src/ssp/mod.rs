@@ -33,7 +33,7 @@ mod run;
 mod write;
 
 pub use read::{read_ssp, read_ssv_file, SspComponent, SspConnection, SspSystem};
-pub use run::{run_ssp, run_ssp_on};
+pub use run::{run_archive, run_ssp, run_ssp_on, ArchiveRun, Ground};
 pub use write::{
     benchmark_ssv, ssv_text, write_ssp, BenchmarkSets, WriteOptions, Written, GROUND_MOTION_CSV,
 };
@@ -213,6 +213,7 @@ mod tests {
             plant_parameters: vec![],
             controller_parameters: vec![],
             v_max: w.v_max,
+            time_grid: crate::cosim::TimeGrid::Exact,
         };
         for case in [Case::A, Case::D, Case::E, Case::J] {
             let (want, _) = run_case(&cfg, case).unwrap();
