@@ -21,6 +21,7 @@ fn study(c: &mut Criterion) {
         plant_parameters: vec![],
         controller_parameters: vec![],
         v_max: 1.25,
+        time_grid: master::cosim::TimeGrid::Exact,
     };
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut g = c.benchmark_group("study");

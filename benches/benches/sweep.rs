@@ -21,6 +21,7 @@ fn sweep_scaling(c: &mut Criterion) {
         plant_parameters: vec![],
         controller_parameters: vec![],
         v_max: 1.25,
+        time_grid: master::cosim::TimeGrid::Exact,
     };
     let motions = pga_scaled(
         &Motion {

@@ -144,6 +144,7 @@ fn main() -> Result<(), String> {
         plant_parameters: vec![],
         controller_parameters: vec![],
         v_max: 1.25,
+        time_grid: master::cosim::TimeGrid::Exact,
     };
     let threads = a
         .threads

@@ -349,6 +349,7 @@ impl Benchmark {
             plant_parameters: own(self.plant_parameters),
             controller_parameters: own(self.controller_parameters),
             v_max: self.v_max,
+            time_grid: crate::cosim::TimeGrid::Exact,
         })
     }
 
@@ -458,16 +459,20 @@ pub fn rows(results: &[BenchResult]) -> Vec<Row> {
 /// write into `out` the trajectories (`case_<key>.csv`), `metrics.csv`, `summary.json` (SI, the
 /// figures of SPEC 5 and 8, the ratio to the uncontrolled case, the benchmark's settings) and the
 /// figures (Figs. 8, 9 and 13 on the benchmark); print the tables. An error names every failed
-/// case.
+/// case. The communication points lie on `time_grid` (`cosim study --time-grid`).
 pub fn write_benchmark(
     bench: &Benchmark,
     repo: &Path,
     fmu_dir: &Path,
     out: &Path,
     decimation: usize,
+    time_grid: crate::cosim::TimeGrid,
 ) -> Result<Vec<BenchResult>, String> {
     let motion = bench.motion(repo)?;
-    let cfg = bench.config(fmu_dir, motion.ag.clone())?;
+    let cfg = StudyConfig {
+        time_grid,
+        ..bench.config(fmu_dir, motion.ag.clone())?
+    };
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     println!("Benchmark {}: {}", bench.name, bench.title);
     println!("{}", motion.info.header());

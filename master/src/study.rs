@@ -1,7 +1,7 @@
 //! The study of SPEC section 5: ten cases on one ground motion, each configured only through FMU
 //! parameters and connections, and the metrics of every case with their ratio to case (b).
 
-use crate::cosim::{standard_connections, ClosedLoop, Fmu, Record, Value};
+use crate::cosim::{standard_connections, ClosedLoop, Fmu, Record, TimeGrid, Value};
 use crate::report;
 use semiactive::excitation::peak_abs;
 use std::path::{Path, PathBuf};
@@ -257,6 +257,8 @@ pub struct StudyConfig {
     pub controller_parameters: Vec<(String, Value)>,
     /// The controller's vMax (passive-on uses it).
     pub v_max: f64,
+    /// Where the communication points lie (`cosim study --time-grid`).
+    pub time_grid: TimeGrid,
 }
 
 /// The SPEC section 5 figures of one case.
@@ -421,6 +423,7 @@ pub fn run_setup_keeping_partial(
     ctrl.set_parameters(&setup.controller)?;
     let (to_ctrl, to_plant) = standard_connections(cfg.stories, setup.ideal_output);
     let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)?;
+    lp.time_grid = cfg.time_grid;
     let (p, mut c) = recorded(cfg.stories);
     c.extend_from_slice(extra_ctrl);
     let (record, error) = lp

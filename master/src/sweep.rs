@@ -225,6 +225,7 @@ pub fn sweep_with_progress(
                 .chain(set.controller.iter().cloned())
                 .collect(),
             v_max: base.v_max,
+            time_grid: base.time_grid,
         };
         let r = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             run_case(&cfg, case).map(|(_, metrics)| metrics)
