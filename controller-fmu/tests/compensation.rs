@@ -29,8 +29,13 @@ const STEPS: usize = 1500;
 
 /// The actuator force over [t_k, t_k+1]: +-20 N pulses of 40 ms every 300 ms.
 fn pulse(k: usize) -> f64 {
+    let sign = if (k / 300).is_multiple_of(2) {
+        1.0
+    } else {
+        -1.0
+    };
     match k % 300 {
-        0..40 => 20.0 * if (k / 300) % 2 == 0 { 1.0 } else { -1.0 },
+        0..40 => 20.0 * sign,
         _ => 0.0,
     }
 }

@@ -43,6 +43,8 @@ macro_rules! layout {
         impl $name {
             /// Add these variables to the table in the order listed (the value-reference order)
             /// and return their value references.
+            // one argument per quantity the table is sized by (a model may need many)
+            #[allow(clippy::too_many_arguments)]
             $vis fn declare($t: &mut $crate::VariableTable $(, $arg: $argty)*) -> Self {
                 $( let $field: $fty = $init; )*
                 Self { $( $field ),* }

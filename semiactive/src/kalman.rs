@@ -32,11 +32,12 @@
 //! actually taken ([`SampledKalmanDesign`], designed by [`CurrentEstimator::prepare`] when h is
 //! first seen or changes: the only allocation), in current form ([`CurrentEstimator`]): the
 //! prediction x(k|k-1) is corrected with the measurements of t_k, x(k|k) = x(k|k-1) + M (y_k -
-//! C x(k|k-1) - d f_k), then predicted over the step with the force held, x(k+1|k) = Phi x(k|k)
-//! + gamma f_k. The force sample held over a step is not the force that acts in it (the
-//! damper's friction sticks and slips, the voltage switches), an error on floor 1 alone that the
-//! ground motion (every floor) cannot explain: `kfQf` gives it as white noise on the force
-//! input of the sampled model (docs/model.md section 7 has the measurements that led here).
+//! C x(k|k-1) - d f_k), then predicted over the step with the force held,
+//! x(k+1|k) = Phi x(k|k) + gamma f_k. The force sample held over a step is not the force that
+//! acts in it (the damper's friction sticks and slips, the voltage switches), an error on floor 1
+//! alone that the ground motion (every floor) cannot explain: `kfQf` gives it as white noise on
+//! the force input of the sampled model (docs/model.md section 7 has the measurements that led
+//! here).
 //!
 //! The continuous filter `x_hat' = F x_hat + G_u u`, F = A - L C, G_u = [b - L d, L],
 //! u = [f; y], advanced exactly over each step with u held ([`KalmanEstimator`]: Phi = exp(F h)
@@ -447,7 +448,7 @@ const SAMPLED_MAX_RESIDUAL: f64 = 1e-8;
 /// current estimator x(k|k) = x(k|k-1) + M (y_k - C x(k|k-1) - d f_k).
 #[derive(Clone, Debug, PartialEq)]
 pub struct SampledKalmanDesign {
-    /// The step size h [s].
+    /// The step size h \[s\].
     pub h: f64,
     pub phi: DMatrix<f64>,
     pub gamma: DVector<f64>,
@@ -501,7 +502,10 @@ impl KalmanDesign {
         let pc = &p_cov * cw.transpose();
         let next = &phi * (&p_cov - &mw * pc.transpose()) * phi.transpose() + &qd;
         let residual_normalized = (&next - &p_cov).norm() / p_cov.norm().max(f64::MIN_POSITIVE);
-        if !(residual_normalized <= SAMPLED_MAX_RESIDUAL) || m.iter().any(|v| !v.is_finite()) {
+        if residual_normalized.is_nan()
+            || residual_normalized > SAMPLED_MAX_RESIDUAL
+            || m.iter().any(|v| !v.is_finite())
+        {
             return Err(DesignError::NoConvergence {
                 what: "sampled Kalman filter: discrete Riccati residual too large",
                 iterations: doubling_steps,

@@ -93,7 +93,7 @@ impl MrDamperControllerFmu {
             fc: v[l.fc_init],
         };
         let factor = v[l.bound_factor];
-        if !(factor > 1.0) {
+        if factor.is_nan() || factor <= 1.0 {
             return Err(format!(
                 "parameter \"boundFactor\" = {factor} is outside its allowed range (1, inf)"
             ));
