@@ -127,3 +127,40 @@ fn a_step_that_is_not_a_whole_number_of_nanoseconds_is_refused() {
         .unwrap_err();
     assert!(e.contains("0.0010000000005 s is not a whole number"), "{e}");
 }
+
+#[test]
+fn the_study_steps_its_cases_on_the_grid_it_is_given() {
+    let ag = ag()[..500].to_vec();
+    let cfg = master::study::StudyConfig {
+        plant_fmu: packed_fmu("IsolatedStructure"),
+        controller_fmu: packed_fmu("MRDamperController"),
+        stories: 4,
+        ag: ag.clone(),
+        h: H,
+        plant_parameters: vec![],
+        controller_parameters: vec![],
+        v_max: 2.25,
+        time_grid: TimeGrid::Nanoseconds,
+    };
+    let case = master::study::Case::D;
+    let (ns, _) = master::study::run_case(&cfg, case).unwrap();
+    let time = ns.column("time").unwrap();
+    assert_eq!(time.len(), ag.len());
+    assert!(time.iter().enumerate().all(|(k, &t)| t == libcosim_time(k)));
+    let exact_cfg = master::study::StudyConfig {
+        time_grid: TimeGrid::Exact,
+        ..cfg
+    };
+    let (exact, _) = master::study::run_case(&exact_cfg, case).unwrap();
+    assert!(exact
+        .column("time")
+        .unwrap()
+        .iter()
+        .enumerate()
+        .all(|(k, &t)| t == k as f64 * H));
+    assert_ne!(
+        ns.column("plant.a[1]"),
+        exact.column("plant.a[1]"),
+        "the grid did not reach the FMUs"
+    );
+}
