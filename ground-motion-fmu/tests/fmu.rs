@@ -156,7 +156,8 @@ fn start_values_in_its_resources_describe_the_fmu_and_are_its_parameters() {
     // The record 1, 2, 0 at 0.5 s; the start values choose it, its time axis x2, PGA 4, at 0.5 s:
     // 1, 1.5, 2, 1, 0 (linear), times 4 / 2.
     let dir = resources("starts", "time,ag\n0,1\n0.5,2\n1,0\n");
-    let starts = "# written\nmotion = 2\nsampleStep = 0.5\ntimeScale = 2.0\npga = 4.0\n";
+    let starts =
+        "# written\nstopTime = 2.0\nmotion = 2\nsampleStep = 0.5\ntimeScale = 2.0\npga = 4.0\n";
     std::fs::write(dir.join(variables::START_RESOURCE), starts).unwrap();
     // What a writer packs (described_with) is the description the binary builds from the file.
     let (xml, _) = described_with(starts).unwrap();
@@ -166,6 +167,8 @@ fn start_values_in_its_resources_describe_the_fmu_and_are_its_parameters() {
         xml.contains(r#"<Real min="0" max="1000" start="2"/>"#),
         "{xml}"
     );
+    // stopTime: the DefaultExperiment's (the record's 1 s x2), the shipped FMU's 10 s otherwise
+    assert!(xml.contains(r#"stopTime="2""#), "{xml}");
     assert_ne!(guid, Fmu::guid(None));
     assert!(Fmu::try_instantiate("starts-shipped-guid", Some(&dir), &Fmu::guid(None)).is_none());
     let p = Fmu::try_instantiate("starts", Some(&dir), &guid).expect("instantiate");

@@ -11,9 +11,12 @@ use crate::cosim::Value;
 use crate::motion::FmuMotion;
 use std::path::Path;
 
-/// `resources/start_values.txt` of `motion`: one `name = value` line per parameter.
+/// `resources/start_values.txt` of `motion`: one `name = value` line per parameter, and
+/// `stopTime`, the DefaultExperiment's: the motion's duration as run, so that an importer runs
+/// the whole motion by default (the shipped FMU's 10 s otherwise).
 pub fn start_values_text(motion: &FmuMotion) -> String {
     let mut s = format!("# {}\n", motion.name);
+    s.push_str(&format!("stopTime = {:?}\n", motion.duration));
     for (name, v) in &motion.parameters {
         let value = match v {
             Value::Real(x) => format!("{x:?}"),

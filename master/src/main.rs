@@ -1091,9 +1091,9 @@ fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
             motion.check().map_err(usage)?;
             // What the GroundMotion element gives: these samples (the step checked as for a run).
             let m = motion.load_checked(None)?;
-            let stop_time = a
-                .stop_time
-                .unwrap_or(m.info.record_duration * m.info.time_scale);
+            // The whole motion as run, without a floating-point tail (the element's
+            // motionDuration).
+            let stop_time = a.stop_time.unwrap_or(m.info.duration_as_run());
             master::ssp::WriteOptions {
                 plant_fmu: a.fmus.plant.clone(),
                 controller_fmu: controller(&a.fmus.controller)?,

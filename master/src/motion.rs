@@ -78,6 +78,13 @@ impl MotionInfo {
 }
 
 impl MotionInfo {
+    /// The duration as run without the floating-point tail of (samples - 1) x step, to the
+    /// nanosecond (6236 x 1 ms: 6.236, not 6.236000000000001): the stop time that runs the whole
+    /// motion, on its grid of communication points.
+    pub fn duration_as_run(&self) -> f64 {
+        round_for_print(self.duration)
+    }
+
     /// Whether the communication step fits the motion: at least one step long, and on a record's
     /// (time-scaled) samples, either no coarser than them (linear interpolation between samples,
     /// SPEC section 4) or a whole number of them (every communication point on a sample; a
@@ -347,6 +354,8 @@ pub struct FmuMotion {
     /// For a record: `resources/ground_motion.csv`, the record on its own time axis in m/s2
     /// ([`record_csv`]); the time scale and the PGA stay parameters an importer may change.
     pub record_csv: Option<String>,
+    /// The motion's duration as run ([`MotionInfo::duration_as_run`]) \[s\].
+    pub duration: f64,
 }
 
 /// The GroundMotion FMU's setup for `req`: with these parameters (and the record in its
@@ -354,7 +363,8 @@ pub struct FmuMotion {
 /// it builds them with the same `semiactive` code (the excitation generated at step / time
 /// scale, or the record time-scaled and interpolated at the step, then scaled to the PGA).
 pub fn fmu_motion(req: &MotionRequest, repo: &Path) -> Result<FmuMotion, String> {
-    let name = load(req, repo)?.name;
+    let loaded = load(req, repo)?;
+    let (name, duration) = (loaded.name, loaded.info.duration_as_run());
     let source = MotionSource::of(req.motion);
     let scaling = [
         ("sampleStep", Value::Real(req.h)),
@@ -389,6 +399,7 @@ pub fn fmu_motion(req: &MotionRequest, repo: &Path) -> Result<FmuMotion, String>
         name,
         parameters,
         record_csv,
+        duration,
     })
 }
 

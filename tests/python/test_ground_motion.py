@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import simulate_fmu
+from fmpy import read_model_description, simulate_fmu
 from fmpy.ssp.ssd import read_ssv
 
 import test_plant_fmu as conformance
@@ -91,7 +91,10 @@ def test_the_archives_ground_motion_element_gives_the_motion(tmp_path, name, opt
     params = {p.name: p.value for p in read_ssv(str(ssp), resource="resources/case_d_ground.ssv").parameters}
     assert int(params["motion"]) == {"random": 0, "kanai-tajimi": 1}.get(name, 2)
     values = {k: (int(v) if k in ("motion", "seed") else float(v)) for k, v in params.items()}
-    stop = float(ssd.split('stopTime="')[1].split('"')[0])
+    stop_text = ssd.split('stopTime="')[1].split('"')[0]
+    stop = float(stop_text)
+    # the motion's duration as run, without a floating-point tail (6.236, not 6.236000000000001)
+    assert float(f"{stop:.9f}") == stop, stop_text
     check_against_references(tmp_path, name, options, fmpy_ag(fmu, stop, values))
 
 
@@ -102,6 +105,9 @@ def test_the_written_ground_motion_fmu_gives_the_motion_by_itself(tmp_path, name
     said = cosim("ground-motion", "--motion", name, *options, "--out", str(fmu))
     stop = float(said.split("as run: ")[1].split(" s at the communication step")[0].split(", ")[-1].split(" ")[-1])
     check_against_references(tmp_path, name, options, fmpy_ag(fmu, stop, {}))
+    # its DefaultExperiment runs the whole motion (the shipped FMU's: 10 s)
+    assert float(read_model_description(str(fmu)).defaultExperiment.stopTime) == stop
+    assert float(read_model_description(str(FMU_DIR / "GroundMotion.fmu")).defaultExperiment.stopTime) == 10.0
     conformance.test_fmpy_validate(fmu)
     conformance.test_fmutool_check(fmu)
 

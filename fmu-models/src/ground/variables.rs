@@ -12,7 +12,8 @@ pub fn motions() -> Selection<MotionKind> {
 }
 
 /// The parameters' start values: these defaults, or those a written FMU carries in
-/// `resources/start_values.txt` (`cosim ground-motion`), one `name = value` line each.
+/// `resources/start_values.txt` (`cosim ground-motion`), one `name = value` line each; there also
+/// `stopTime`, the DefaultExperiment's (the motion's duration, so that an importer runs all of it).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Starts {
     pub motion: MotionKind,
@@ -22,6 +23,8 @@ pub struct Starts {
     pub sample_step: f64,
     pub time_scale: f64,
     pub pga: f64,
+    /// The DefaultExperiment's stopTime \[s\]; `None`: that of every FMU of the project.
+    pub stop_time: Option<f64>,
 }
 
 impl Default for Starts {
@@ -34,6 +37,7 @@ impl Default for Starts {
             sample_step: 1e-3,
             time_scale: 1.0,
             pga: 0.0,
+            stop_time: None,
         }
     }
 }
@@ -78,7 +82,14 @@ impl Starts {
                 "sampleStep" => s.sample_step = real()?,
                 "timeScale" => s.time_scale = real()?,
                 "pga" => s.pga = real()?,
-                _ => return Err(err("not a parameter of GroundMotion")),
+                "stopTime" => {
+                    let t = real()?;
+                    if t <= 0.0 {
+                        return Err(err("the stop time must be > 0"));
+                    }
+                    s.stop_time = Some(t)
+                }
+                _ => return Err(err("not a parameter of GroundMotion (nor stopTime)")),
             }
         }
         Ok(s)
@@ -110,12 +121,15 @@ pub fn describe(starts: &Starts) -> (ModelInfo, Layout) {
     let mut t = VariableTable::with_units(crate::UNITS);
     let motions = motions();
     let layout = Layout::declare(&mut t, &motions, starts);
-    let info = ModelInfo::new(
+    let mut info = ModelInfo::new(
         super::MODEL_IDENTIFIER,
         "Ground acceleration source: band-limited random, Kanai-Tajimi or a record in the FMU's resources (resources/ground_motion.csv), time-scaled and scaled to a PGA",
         t,
         vec![motions.enumeration_type()],
     );
+    if let Some(t) = starts.stop_time {
+        info.default_experiment.stop_time = t;
+    }
     (info, layout)
 }
 
@@ -125,15 +139,23 @@ mod tests {
 
     #[test]
     fn start_values_are_read_over_the_defaults_and_a_bad_line_is_named() {
-        let s = Starts::parse("# cosim ground-motion\nmotion = 2\ntimeScale = 0.2\npga = 3.417\n")
-            .unwrap();
+        let s = Starts::parse(
+            "# cosim ground-motion\nstopTime = 10.742\nmotion = 2\ntimeScale = 0.2\npga = 3.417\n",
+        )
+        .unwrap();
         let want = Starts {
             motion: MotionKind::Record,
             time_scale: 0.2,
             pga: 3.417,
+            stop_time: Some(10.742),
             ..Starts::default()
         };
         assert_eq!(s, want);
+        assert_eq!(describe(&want).0.default_experiment.stop_time, 10.742);
+        assert_eq!(
+            describe(&Starts::default()).0.default_experiment.stop_time,
+            10.0
+        );
         assert_eq!(Starts::parse("").unwrap(), Starts::default());
         for (text, says) in [
             ("gain = 1", "line 1: \"gain = 1\": not a parameter"),
