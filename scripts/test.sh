@@ -5,9 +5,10 @@
 #   2. pack the FMUs once (target/fmu/*.fmu); everything below uses these archives
 #   3. cargo test for the workspace: physics, export layer through the C API, packed FMUs
 #      loaded by the `fmi` crate and compared bit for bit, committed model descriptions current
-#   4. the release-only identification tests (one hour of simulated time) and damper fits
-#      (semiactive/tests/characterize.rs: a generated record, the NEES record); the fixed-seed FMI
-#      call-sequence fuzzing campaign and a closed-loop run under valgrind memcheck
+#   4. clippy and rustdoc with warnings as errors; the release-only identification tests (one hour
+#      of simulated time) and damper fits (semiactive/tests/characterize.rs: a generated record,
+#      the NEES record); the fixed-seed FMI call-sequence fuzzing campaign and a closed-loop run
+#      under valgrind memcheck
 #   5. pytest: fmpy validate + fmutool -check on every FMU, fmpy simulate, the FMUs against an
 #      independent SciPy reference, the controller design against SciPy/python-control
 # With CI=true a test that skips is a failure (a missing record or tool must not pass unseen).
@@ -26,6 +27,10 @@ echo "== cargo test"
 cargo test --workspace --quiet 2>&1 | tee target/cargo-test.log | grep -vE '^(running 0 tests|test result: ok\. 0 passed.*)$' | grep -v '^$'
 rust_passed=$(grep -oE 'test result: ok\. [0-9]+ passed' target/cargo-test.log | awk '{s+=$4} END {print s+0}')
 echo "cargo test: $rust_passed passed"
+
+echo "== lints: clippy and rustdoc with warnings as errors (both were clean when this gate was added)"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 
 echo "== release-only tests (the one-hour identification run and the damper fits of cosim fit are too slow in a debug build)"
 cargo test --release --quiet -p semiactive --test identification --test characterize 2>&1 | tee target/cargo-test-release.log | grep -E '^test result'
