@@ -60,6 +60,11 @@ pub fn unregister(state: *const c_void) {
     if let Some(k) = live.iter().position(|&a| a == state as usize) {
         live.swap_remove(k);
     }
+    if live.is_empty() {
+        // Give the buffer back: a static is never dropped, so a buffer still held when the
+        // importer unloads the library would be lost (valgrind: "definitely lost").
+        *live = Vec::new();
+    }
 }
 
 /// `state` is a state this library handed out and has not freed.
