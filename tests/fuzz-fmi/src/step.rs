@@ -65,6 +65,12 @@ impl Seq<'_> {
         if h <= 0.0 && !why.illegal() {
             why.add("past_stop_time"); // at the stop time already: no step left
         }
+        // A step that starts or ends beyond f64's range (after an earlier huge step): the FMUs
+        // refuse it with fmi2Error and a message ("overflows the time"), as for any argument they
+        // cannot handle; it is not a legal step that may be discarded.
+        if matches!(why.class(), "legal" | "huge_step") && !(t.is_finite() && (t + h).is_finite()) {
+            why = Why(Some("time_overflow"));
+        }
         if st != StepComplete {
             why = Why(Some("wrong_state"));
         }

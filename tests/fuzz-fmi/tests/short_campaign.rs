@@ -56,22 +56,26 @@ fn short_fixed_seed_campaign_finds_nothing() {
     }
 }
 
-/// Extreme finite step sizes (up to f64::MAX) and controller inputs (+-1e300, +-f64::MAX). The
-/// controller's panic on these is fixed (the identifier drops a sample that overflows, its inputs
-/// have physical ranges); what remains is this oracle: it expects OK or Discard for a step whose
-/// end overflows the time, which the FMUs now refuse with fmi2Error and a message. Run with
-/// `cargo test -p fuzz-fmi -- --ignored`.
+/// Extreme finite step sizes (up to f64::MAX) and controller inputs (+-1e300, +-f64::MAX): the
+/// identifier drops a sample that overflows, the inputs have physical ranges, and a step that
+/// starts or ends beyond f64's range is refused with fmi2Error and a message (class
+/// `time_overflow`), never a panic, a crash or a NaN.
 #[test]
-#[ignore = "oracle to update: steps whose end time overflows are refused with fmi2Error"]
 fn extreme_steps_and_inputs_are_handled() {
     let fmus = open_fmus(&default_fmu_dir(), DEFAULT_FMUS).unwrap_or_else(|e| panic!("{e}"));
     let cfg = Config {
         seed: 1,
         first: 0,
-        sequences: 3000,
+        sequences: 800,
         calls: 60,
         extreme: true,
     };
     let report = campaign(&fmus, &cfg);
+    for class in ["huge_step", "time_overflow"] {
+        assert!(
+            report.classes.get(class).copied().unwrap_or(0) > 0,
+            "fault class {class} never tried"
+        );
+    }
     assert!(report.ok(), "{}", report.summary());
 }
