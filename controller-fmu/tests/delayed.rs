@@ -19,12 +19,7 @@ const STEPS: usize = 400;
 /// Value references of x, xd, a (4 each), f_meas, v_meas.
 fn input_vrs(c: &Ctrl) -> [u32; 14] {
     let mut v = [0; 14];
-    for i in 0..4 {
-        v[i] = c.vr(&format!("x[{}]", i + 1));
-        v[4 + i] = c.vr(&format!("xd[{}]", i + 1));
-        v[8 + i] = c.vr(&format!("a[{}]", i + 1));
-    }
-    v[12] = c.vr("f_meas");
+    v[..13].copy_from_slice(&support::input_vrs(c));
     v[13] = c.vr("v_meas");
     v
 }

@@ -41,25 +41,22 @@ fn libcosim_time(k: usize) -> f64 {
     (k as u64 * H_NS) as f64 / 1e9
 }
 
+/// The value references of the outputs `names` of `fmu`.
+fn output_vrs(fmu: &Fmu, names: &[&str]) -> Vec<u32> {
+    names
+        .iter()
+        .map(|n| {
+            fmu.real_vr(n, &[fmi::schema::fmi2::Causality::Output])
+                .unwrap()
+        })
+        .collect()
+}
+
 /// The same loop stepped here, from the building blocks, on libcosim's points.
 fn stepped_on_libcosims_points(ag: &[f64]) -> Vec<Vec<f64>> {
     let mut lp = closed_loop();
-    let p_vrs: Vec<u32> = PLANT_REC
-        .iter()
-        .map(|n| {
-            lp.plant
-                .real_vr(n, &[fmi::schema::fmi2::Causality::Output])
-                .unwrap()
-        })
-        .collect();
-    let c_vrs: Vec<u32> = CTRL_REC
-        .iter()
-        .map(|n| {
-            lp.controller
-                .real_vr(n, &[fmi::schema::fmi2::Causality::Output])
-                .unwrap()
-        })
-        .collect();
+    let p_vrs = output_vrs(&lp.plant, &PLANT_REC);
+    let c_vrs = output_vrs(&lp.controller, &CTRL_REC);
     lp.initialize().unwrap();
     let mut rows = vec![];
     for (k, &a) in ag.iter().enumerate() {
