@@ -486,6 +486,14 @@ pub fn open_fmus(dir: &Path, names: &[&str]) -> Result<Vec<Fmu>, String> {
 
 /// Run a campaign over `fmus` (sequence k uses FMU k mod len).
 pub fn campaign(fmus: &[Fmu], cfg: &Config) -> Report {
+    // The log collector is one per process and keyed by instance name, and two campaigns with
+    // the same seed name their instances alike (and both log as "(unnamed)" for a bad
+    // fmi2Instantiate): run concurrently (cargo test's threads), each would read or drain the
+    // other's messages. One campaign at a time owns the collector.
+    static ONE_CAMPAIGN_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+    let _owner = ONE_CAMPAIGN_AT_A_TIME
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     testing::init();
     let mut report = Report::default();
     let mut pools: Vec<BytesPool> = fmus.iter().map(|_| Vec::new()).collect();
