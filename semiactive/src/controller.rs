@@ -476,24 +476,31 @@ impl MrDamperController {
         if s.iter().any(|v| !v.is_finite()) {
             return Err("controller state holds a NaN or infinite value".into());
         }
+        // On error nothing changes: the parts that can refuse their slice (the estimator may
+        // have to be re-sampled for the step size in it) are set on copies first, the voltage
+        // law (which changes nothing on error) last, and only then is anything kept.
         let nw = self.force_law.filter_state().len();
+        let ne = self
+            .estimator
+            .as_ref()
+            .map_or(0, CurrentEstimator::state_len);
+        let np = nw + FIXED_STATE + ne;
+        let mut estimator = self.estimator.clone();
+        if let Some(e) = &mut estimator {
+            e.set_state(&s[nw + FIXED_STATE..np])?;
+        }
+        let mut predictor = self.predictor.clone();
+        if let Some(p) = &mut predictor {
+            p.set_state(&s[np..])?;
+        }
         self.voltage
             .set_state(&s[nw..nw + VOLTAGE_STATE_LEN])
             .map_err(|e| e.to_string())?;
         if let ForceLawState::Hinf { x_w, .. } = &mut self.force_law {
             x_w.copy_from_slice(&s[..nw]);
         }
-        let ne = self
-            .estimator
-            .as_ref()
-            .map_or(0, CurrentEstimator::state_len);
-        let np = nw + FIXED_STATE + ne;
-        if let Some(e) = &mut self.estimator {
-            e.set_state(&s[nw + FIXED_STATE..np])?;
-        }
-        if let Some(p) = &mut self.predictor {
-            p.set_state(&s[np..])?;
-        }
+        self.estimator = estimator;
+        self.predictor = predictor;
         self.v_prev = s[nw + VOLTAGE_STATE_LEN];
         Ok(())
     }

@@ -430,3 +430,50 @@ fn steps_that_differ_in_the_last_bits_share_one_sampled_design() {
     est.prepare(1.001e-3).unwrap();
     assert_eq!(designed_for(&est), 1.001e-3);
 }
+
+/// A controller state that is refused changes nothing. The refusal here comes from the last
+/// part checked (the delay compensation's prediction, a negative step), after the voltage law's,
+/// the weight filter's and the Kalman estimator's slices, which are all valid and differ from
+/// the controller's own: a restore that set the parts one by one would keep those.
+#[test]
+fn a_refused_controller_state_changes_nothing() {
+    use semiactive::controller::{ControllerConfig, ControllerInputs, MrDamperController};
+    use semiactive::kalman::Feedback;
+    let config = ControllerConfig {
+        feedback: Feedback::Kalman,
+        delay_compensation: true,
+        ..ControllerConfig::default()
+    };
+    let stepped = |scale: f64| {
+        let mut c = MrDamperController::new(config.clone()).unwrap();
+        let n = c.stories();
+        let x: Vec<f64> = (0..n).map(|i| scale * 1e-3 * (i + 1) as f64).collect();
+        let xd = vec![scale * 0.02; n];
+        let a = vec![scale * 0.5; n];
+        for k in 0..20 {
+            let u = ControllerInputs {
+                x: &x,
+                xd: &xd,
+                a: &a,
+                f_meas: scale * 30.0 * (k as f64 * 0.3).sin(),
+                v_meas: 1.0,
+            };
+            c.advance(&u, 1.0, 1e-3).unwrap();
+        }
+        c
+    };
+    let mut c = stepped(1.0);
+    let mut before = Vec::new();
+    c.state(&mut before);
+    let mut other = Vec::new();
+    stepped(-2.0).state(&mut other);
+    assert_ne!(other, before);
+    stepped(-2.0).set_state(&other).expect("the other controller's state is valid");
+    *other.last_mut().unwrap() = -1e-3;
+    let err = c.set_state(&other).unwrap_err();
+    assert!(err.contains("step size"), "{err}");
+    let mut after = Vec::new();
+    c.state(&mut after);
+    let bits = |s: &[f64]| s.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&after), bits(&before), "a refused state changed the controller");
+}
