@@ -6,7 +6,9 @@
 //! step once two samples after it exist: the held ag_hat is the step's); the uncompensated one
 //! is a step late, and a prediction with ag = 0 misses the step. No effect with direct
 //! feedthrough; no allocation in doStep; a step the Kalman filter cannot be sampled with leaves
-//! the outputs of t_k.
+//! the outputs of t_k. In the closed loop of the ideal cases (the published f_d / f_sa drives the
+//! actuator, f_meas is the force of the step before) the prediction is exact when it holds the
+//! published output (`predictionForce`), and not when it holds f_meas.
 
 use fmi2_export::types::*;
 use mr_damper_controller::*;
@@ -356,6 +358,101 @@ fn the_fmu_state_carries_what_the_held_ground_acceleration_needs() {
         unsafe {
             fmi2FreeFMUstate(fresh.c, &mut t);
             fmi2FreeFMUstate(c.c, &mut s);
+        }
+    }
+}
+
+/// The closed loop of study cases (i) and (j): the delayed, compensated controller's `output`
+/// (f_d or f_sa) read at t_k drives the ideal actuator over [t_k, t_k+1] (no damper; 5 mm initial
+/// offset; ground acceleration `ag(k)`), and the controller measures, as every master gives it,
+/// f_meas = the plant's f_total read at t_k before the new f_act is set: the force of the step
+/// before. Returns that output at each t_k and the same output of a feedthrough controller set
+/// to the true states at each t_k (what the compensation is to reproduce).
+fn ideal_loop(
+    output: &str,
+    prediction_force: i32,
+    ag: impl Fn(usize) -> f64,
+    name: &str,
+) -> (Vec<f64>, Vec<f64>) {
+    let building = StructureFile::four_story_lab().building().unwrap();
+    let mut plant = IsolatedPlant::new(PlantConfig {
+        building,
+        damper: Damper::None,
+        isolation_locked: false,
+        v_max: 0.0,
+        rel_tol: DEFAULT_REL_TOL,
+        abs_tol: DEFAULT_ABS_TOL,
+    })
+    .unwrap();
+    let mut y = plant.state().to_vec();
+    y[0] = 5e-3;
+    plant.set_state(&y).unwrap();
+    let compensated = delayed(&format!("loop-{name}"));
+    let truth = Ctrl::instantiate(&format!("loop-truth-{name}"));
+    configure(&compensated, 1, true);
+    configure(&truth, 1, false);
+    assert_eq!(
+        compensated.set_int("predictionForce", prediction_force),
+        fmi2OK
+    );
+    let (vrs, truth_vrs) = (input_vrs(&compensated), input_vrs(&truth));
+    let mut out = PlantOutputs::zeros(4);
+    let mut scratch = vec![0.0; plant.dim()];
+    let mut f_before = 0.0;
+    let (mut published, mut expected) = (Vec::new(), Vec::new());
+    for k in 0..=STEPS {
+        let mut u = PlantInputs {
+            ag: ag(k),
+            v: 0.0,
+            f_act: f_before,
+        };
+        plant.outputs(&u, &mut out, &mut scratch);
+        let mut vals = [0.0; 13];
+        vals[..4].copy_from_slice(&out.x);
+        vals[4..8].copy_from_slice(&out.xd);
+        vals[8..12].copy_from_slice(&out.a);
+        vals[12] = f_before;
+        set_all(&compensated, &vrs, &vals);
+        set_all(&truth, &truth_vrs, &vals);
+        if k == 0 {
+            for c in [&compensated, &truth] {
+                assert_eq!(c.enter_init(), fmi2OK);
+                assert_eq!(c.exit_init(), fmi2OK, "{}", c.last_error());
+            }
+        }
+        published.push(compensated.get(output));
+        expected.push(truth.get(output));
+        if k == STEPS {
+            break;
+        }
+        u.f_act = compensated.get(output);
+        plant.step(&u, H).unwrap();
+        f_before = u.f_act;
+        let t = k as f64 * H;
+        assert_eq!(compensated.step(t, H), fmi2OK, "{}", compensated.last_error());
+        assert_eq!(truth.step(t, H), fmi2OK, "{}", truth.last_error());
+    }
+    (published, expected)
+}
+
+#[test]
+fn driving_an_ideal_actuator_the_prediction_holds_the_published_force_and_is_exact() {
+    // predictionForce: 1 desired (f_d drives the actuator, case (i)), 2 semiActive (f_sa, (j)).
+    for (output, force, case) in [("f_d", 1, "i"), ("f_sa", 2, "j")] {
+        for (ag_name, blind) in [("ag = 0", vec![]), ("ag step", vec![AG_FROM + 1])] {
+            let ag = |k: usize| if ag_name == "ag step" { ag_step(k) } else { 0.0 };
+            let tag = format!("{case}-{}", blind.len());
+            let (held, truth) = ideal_loop(output, force, ag, &format!("{tag}-held"));
+            let (measured, truth_m) = ideal_loop(output, 0, ag, &format!("{tag}-measured"));
+            let e_held = worst_but(&held, &truth, &blind);
+            let e_measured = worst_but(&measured, &truth_m, &blind);
+            println!(
+                "({case}) {ag_name}: holding {output} {e_held:.2e}, holding f_meas {e_measured:.2e} of peak {output}"
+            );
+            // Measured: holding the published output 1.1e-11 to 2.6e-11 of peak, holding f_meas
+            // (the force of the step before) 1.4e-1.
+            assert!(e_held < 1e-9, "({case}) {ag_name}: {e_held:e}");
+            assert!(e_measured > 1e-4, "({case}) {ag_name}: {e_measured:e}");
         }
     }
 }

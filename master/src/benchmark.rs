@@ -35,7 +35,7 @@ use semiactive::controller::ForceLaw;
 use semiactive::damper::DamperModel;
 use semiactive::excitation::peak_abs;
 use semiactive::excitation::AccelUnit;
-use semiactive::kalman::Feedback;
+use semiactive::kalman::{Feedback, PredictionForce};
 use semiactive::voltage::VoltageLaw;
 use std::path::{Path, PathBuf};
 
@@ -224,9 +224,16 @@ impl BenchCase {
                 None,
             ),
             Drive::Laws { force, voltage } => (vec![], laws(force, voltage), None),
-            Drive::IdealActive(force) => {
-                (no_damper, laws(force, VoltageLaw::Constant), Some("f_d"))
-            }
+            // f_d drives the ideal actuator: the delay compensation holds it (as study case (i)).
+            Drive::IdealActive(force) => (
+                no_damper,
+                [
+                    laws(force, VoltageLaw::Constant),
+                    vec![("predictionForce", Integer(PredictionForce::Desired.index()))],
+                ]
+                .concat(),
+                Some("f_d"),
+            ),
         };
         controller.push(("feedback", Integer(self.feedback.index())));
         CaseSetup {

@@ -3,7 +3,9 @@
 
 use crate::cosim::{standard_connections, ClosedLoop, Fmu, Record, TimeGrid, Value};
 use crate::report;
+use semiactive::choice::Selector;
 use semiactive::excitation::peak_abs;
+use semiactive::kalman::PredictionForce;
 use std::path::{Path, PathBuf};
 
 /// The cases of SPEC section 5.
@@ -108,8 +110,28 @@ impl Case {
             Case::F => (laws(2, 3), None),
             Case::G => (laws(2, 1), None),
             Case::H => (laws(1, 2), None),
-            Case::I => (laws(1, 1), Some("f_d")),
-            Case::J => (laws(1, 1), Some("f_sa")),
+            // The ideal cases drive the plant by f_d / f_sa: the delay compensation's prediction
+            // (delayed controller) holds that output over the step, not the force measured
+            // before it (predictionForce; no effect otherwise).
+            Case::I => (
+                [
+                    laws(1, 1),
+                    vec![("predictionForce", Integer(PredictionForce::Desired.index()))],
+                ]
+                .concat(),
+                Some("f_d"),
+            ),
+            Case::J => (
+                [
+                    laws(1, 1),
+                    vec![(
+                        "predictionForce",
+                        Integer(PredictionForce::SemiActive.index()),
+                    )],
+                ]
+                .concat(),
+                Some("f_sa"),
+            ),
         };
         CaseSetup {
             plant,

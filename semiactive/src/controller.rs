@@ -17,7 +17,7 @@ use crate::design_model::DesignError;
 use crate::hinf::{BilinearHinfLaw, DesiredDamping, HinfDesign, HinfWeights, WeightFilter};
 use crate::identification::{IdentifierConfig, NUM_PARAMS};
 use crate::kalman::{
-    CurrentEstimator, Feedback, KalmanDesign, KalmanNoise, Sensors, StatePredictor,
+    CurrentEstimator, Feedback, KalmanDesign, KalmanNoise, PredictionForce, Sensors, StatePredictor,
 };
 use crate::lqr::{LqrDesign, LqrLaw, LqrWeights};
 use crate::params::InvalidParameter;
@@ -82,6 +82,9 @@ pub struct ControllerConfig {
     /// The delayed controller's compensation: [`MrDamperController::advance`] also predicts the
     /// states at t_k + h, which [`MrDamperController::predicted_states`] gives.
     pub delay_compensation: bool,
+    /// The force the compensation's prediction holds over the step (read by the caller of
+    /// [`MrDamperController::advance_holding`], which knows the published outputs).
+    pub prediction_force: PredictionForce,
 }
 
 impl Default for ControllerConfig {
@@ -97,6 +100,7 @@ impl Default for ControllerConfig {
             feedback: Feedback::FullState,
             kalman: KalmanNoise::default(),
             delay_compensation: false,
+            prediction_force: PredictionForce::Measured,
         }
     }
 }
@@ -399,6 +403,20 @@ impl MrDamperController {
     /// correction with this sample). With the delay compensation it then predicts the states at
     /// t_k + h ([`MrDamperController::predicted_states`]).
     pub fn advance(&mut self, u: &ControllerInputs, v_command: f64, h: f64) -> Result<(), String> {
+        self.advance_holding(u, v_command, u.f_meas, h)
+    }
+
+    /// [`MrDamperController::advance`] with the delay compensation's prediction holding `f_step`
+    /// over the step: the force acting over [t_k, t_k+1] as far as the caller knows it
+    /// ([`PredictionForce::held`]; `advance` holds f_meas). Nothing else uses `f_step`: the
+    /// identifier and the Kalman filter keep the measured force.
+    pub fn advance_holding(
+        &mut self,
+        u: &ControllerInputs,
+        v_command: f64,
+        f_step: f64,
+        h: f64,
+    ) -> Result<(), String> {
         self.measure(u);
         let v_act = self.v_acting(u);
         // The filter for this step size first (it alone can fail); the laws use x(k|k) of t_k.
@@ -416,7 +434,7 @@ impl MrDamperController {
         // estimator's x(k+1|k) (the same Phi and gamma) plus gamma_ag ag_hat, the estimator itself
         // left as designed (ag white, zero mean).
         if let Some(p) = &mut self.predictor {
-            p.predict(x, xd, u.f_meas, h);
+            p.predict(x, xd, f_step, h);
         }
         // Last: the laws above used x(k|k); the prediction x(k+1|k) holds f_meas over the step.
         if let Some(e) = &mut self.estimator {

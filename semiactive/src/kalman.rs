@@ -570,6 +570,65 @@ pub fn ground_input(building: &ShearBuilding) -> DVector<f64> {
     DVector::from_fn(2 * n, |i, _| if i < n { 0.0 } else { -1.0 })
 }
 
+/// The force the delay compensation's prediction holds over the step [t_k, t_k+1] (the
+/// controller FMU's `predictionForce`): the one that acts there. With the delayed controller the
+/// plant is driven over that step by the outputs the controller published in the previous doStep,
+/// so an ideal actuator's force is known exactly (its own f_d or f_sa); the MR damper's, under the
+/// new voltage, is not, and its force at t_k is the estimate. The measured force of an ideal
+/// actuator is the one of the step before: holding it makes the prediction one step late, and with
+/// the bilinear law's amplitude-dependent gain that loop diverges on strong shaking (El Centro at
+/// 3 m/s2, h = 1 ms, case (i)), while holding f_d recovers the feedthrough result.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum PredictionForce {
+    /// The measured force f_meas(t_k) (the MR damper: its force under the new voltage is unknown).
+    #[default]
+    Measured,
+    /// The controller's f_d published for this step (an ideal actuator driven by f_d, case (i)).
+    Desired,
+    /// The controller's f_sa published for this step (an ideal device driven by f_sa, case (j)).
+    SemiActive,
+}
+
+impl PredictionForce {
+    /// The force held over the step: `f_meas`, or the published `f_d` / `f_sa` now acting.
+    pub fn held(self, f_meas: f64, f_d: f64, f_sa: f64) -> f64 {
+        match self {
+            PredictionForce::Measured => f_meas,
+            PredictionForce::Desired => f_d,
+            PredictionForce::SemiActive => f_sa,
+        }
+    }
+}
+
+impl Selector for PredictionForce {
+    const VARIABLE: &'static str = "predictionForce";
+    const ITEMS: &'static [Choice<Self>] = &[
+        Choice {
+            value: PredictionForce::Measured,
+            index: 0,
+            name: "measured",
+            label: "measured force",
+            description: "f_meas at t_k (the MR damper drives the plant)",
+        },
+        Choice {
+            value: PredictionForce::Desired,
+            index: 1,
+            name: "desired",
+            label: "published f_d",
+            description:
+                "The f_d this controller published for the step (f_d drives an ideal actuator)",
+        },
+        Choice {
+            value: PredictionForce::SemiActive,
+            index: 2,
+            name: "semiActive",
+            label: "published f_sa",
+            description:
+                "The f_sa this controller published for the step (f_sa drives an ideal device)",
+        },
+    ];
+}
+
 /// The one-step state prediction of the delayed controller's compensation:
 /// s(k+1|k) = Phi s_k + gamma_f f_k + gamma_ag ag_hat(k), the design model sampled with the step h
 /// ([`zero_order_hold`], the sampled Kalman filter's Phi and gamma), the damper force held at its

@@ -468,12 +468,18 @@ fn a_refused_controller_state_changes_nothing() {
     let mut other = Vec::new();
     stepped(-2.0).state(&mut other);
     assert_ne!(other, before);
-    stepped(-2.0).set_state(&other).expect("the other controller's state is valid");
+    stepped(-2.0)
+        .set_state(&other)
+        .expect("the other controller's state is valid");
     *other.last_mut().unwrap() = -1e-3;
     let err = c.set_state(&other).unwrap_err();
     assert!(err.contains("step size"), "{err}");
     let mut after = Vec::new();
     c.state(&mut after);
     let bits = |s: &[f64]| s.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
-    assert_eq!(bits(&after), bits(&before), "a refused state changed the controller");
+    assert_eq!(
+        bits(&after),
+        bits(&before),
+        "a refused state changed the controller"
+    );
 }

@@ -5,7 +5,8 @@ Kalman feedback, LQR, changing step sizes) with the same made-up measurements: o
 compensation, whose x_hat, xd_hat published at t_(k+1) are the states its laws used at t_k (the
 inputs x, xd, or the Kalman estimate x(k|k)), one with it, whose x_hat, xd_hat at t_(k+1) must
 be those states predicted over the step h_k by the design model (m, k, c of the structure file)
-with the damper force held at f_meas(t_k) and the ground acceleration held at ag_hat(k):
+with the force held at f_meas(t_k) (predictionForce = measured; desired / semiActive: the f_d /
+f_sa the compensated controller published for the step) and the ground acceleration at ag_hat(k):
 [s_k; f; ag_hat] -> expm([[A, b, e], [0, 0, 0], [0, 0, 0]] h_k) (SciPy's exponential of the
 augmented matrix, not the Rust one; e = -1 in every velocity row), where ag_hat(k) is NumPy's
 lstsq solution of gamma_ag ag_hat = s_k - (Phi s_(k-1) + gamma_f f_(k-1)) over the previous step
@@ -56,15 +57,23 @@ def held_ag(A, b, e, before, state):
     return np.linalg.lstsq(gamma_ag[rows, None], miss[rows], rcond=None)[0][0]
 
 
+# predictionForce: the force held over [t_k, t_k+1] is f_meas(t_k) (0, the damper), or the f_d
+# (1) / f_sa (2) the compensated controller published for that step (read at t_k before doStep).
+HELD_OUTPUT = {1: "f_d", 2: "f_sa"}
+
+
+@pytest.mark.parametrize("prediction_force", [0, 1, 2], ids=["measured", "desired", "semiActive"])
 @pytest.mark.parametrize("feedback", [0, 1], ids=["fullState", "kalman"])
 @pytest.mark.parametrize("name,fmu", [("four_story_lab", "MRDamperControllerDelayed.fmu"),
                                       ("ten_story_lab", "MRDamperController10Delayed.fmu")])
-def test_the_compensated_states_are_the_scipy_zero_order_hold_prediction(name, fmu, feedback):
+def test_the_compensated_states_are_the_scipy_zero_order_hold_prediction(name, fmu, feedback,
+                                                                          prediction_force):
     n, A, b, e = design_model(name)
     params = {"feedback": feedback, "forceLaw": 2}
     path = REPO / "target/fmu" / fmu
     late = Controller(path, params)
-    compensated = Controller(path, {**params, "delayCompensation": True})
+    compensated = Controller(path, {**params, "delayCompensation": True,
+                                    "predictionForce": prediction_force})
     names = [f"x_hat[{i + 1}]" for i in range(n)] + [f"xd_hat[{i + 1}]" for i in range(n)]
     rng = np.random.default_rng(5)
     t, previous, before, worst, moved, by_ag, held = 0.0, None, None, 0.0, 0.0, 0.0, 0
@@ -96,16 +105,20 @@ def test_the_compensated_states_are_the_scipy_zero_order_hold_prediction(name, f
                     err = np.linalg.norm(got[part] - want[part]) / np.linalg.norm(want[part])
                     worst = max(worst, err)
                 moved = max(moved, np.linalg.norm(want - states) / np.linalg.norm(want))
+            held_force = f
+            if prediction_force:
+                held_force = compensated.get(HELD_OUTPUT[prediction_force])[0]
             for ctrl in (late, compensated):
                 ctrl.fmu.doStep(t, h)
             if previous is not None:
                 before = (states, previous[0], previous[1])
-            previous = (f, h, np.concatenate([x, xd]))
+            previous = (held_force, h, np.concatenate([x, xd]))
             t += h
     finally:
         late.close()
         compensated.close()
-    print(f"{name}, feedback {feedback}: prediction against SciPy {worst:.1e} "
+    print(f"{name}, feedback {feedback}, predictionForce {prediction_force}: "
+          f"prediction against SciPy {worst:.1e} "
           f"(one step moves the state by {moved:.1e}, the held ag by {by_ag:.1e}, {held} steps)")
     assert worst < 1e-10, worst
     assert moved > 1e-3                                   # the check can tell a prediction from none

@@ -139,6 +139,7 @@ impl MrDamperControllerFmu {
             // No delay to compensate with direct feedthrough.
             delay_compensation: self.timing == Timing::OneSampleDelay
                 && v[l.delay_compensation] != 0.0,
+            prediction_force: variables::prediction_forces().read(v, l.prediction_force)?,
         };
         Ok(config)
     }
@@ -284,7 +285,15 @@ impl Model for MrDamperControllerFmu {
                 self.write_outputs(c, values);
             }
         }
-        if let Err(why) = c.advance(&self.inputs(values), v, h) {
+        // The prediction holds the force acting over this step: f_meas, or (an ideal actuator)
+        // the f_d / f_sa published in the previous doStep, which the plant now applies.
+        let u = self.inputs(values);
+        let l = &self.layout;
+        let f_step = c
+            .config()
+            .prediction_force
+            .held(u.f_meas, values[l.f_d], values[l.f_sa]);
+        if let Err(why) = c.advance_holding(&u, v, f_step, h) {
             return StepOutcome::Discard(why);
         }
         self.write_predicted_outputs(c, values);

@@ -9,7 +9,7 @@ use semiactive::hinf::{DesignLevel, ForceScale, HinfDesign, HinfWeights};
 use semiactive::identification::{
     round3, DerivedIdentifier, IdentifierConfig, DEFAULT_BOUND_FACTOR,
 };
-use semiactive::kalman::{Feedback, KalmanNoise};
+use semiactive::kalman::{Feedback, KalmanNoise, PredictionForce};
 use semiactive::lqr::LqrWeights;
 use semiactive::structure::{DamperSpec, StructureFile, MAX_STORIES};
 use semiactive::voltage::VoltageLaw;
@@ -24,6 +24,13 @@ pub fn voltage_laws() -> Selection<VoltageLaw> {
 
 pub fn feedbacks() -> Selection<Feedback> {
     Selection::all("Feedback", "Where the states the laws act on come from")
+}
+
+pub fn prediction_forces() -> Selection<PredictionForce> {
+    Selection::all(
+        "PredictionForce",
+        "The force the delay compensation's prediction holds over the step",
+    )
 }
 
 /// The theta of eq. (13): unit and meaning of each entry.
@@ -47,6 +54,7 @@ layout! {
         force_laws: &Selection<ForceLaw>,
         voltage_laws: &Selection<VoltageLaw>,
         feedbacks: &Selection<Feedback>,
+        prediction_forces: &Selection<PredictionForce>,
         damper_spec: &DamperSpec,
         derived: &DerivedIdentifier,
         derived_rho: f64,
@@ -143,7 +151,9 @@ layout! {
         kf_qf: Vr = t.parameter("kfQf", Some("N2.s"), KalmanNoise::default().q_force, NON_NEGATIVE, "Kalman design: intensity of the error of the measured force held over a step, as white process noise on the force input (default: the force of the LuGre damper moves within a 1 ms step by 0.16-0.75 N RMS, sigma^2 h rounded up); 0: the force is exact"),
         // Issue 14, after every variable above so that no value reference moves; in both timings'
         // tables (one table, only ModelStructure differs), read only by the delayed one.
-        delay_compensation: Vr = t.boolean_parameter("delayCompensation", false, "Delayed controller (MRDamperControllerDelayed) only, no effect with direct feedthrough: compensate the one-sample delay by a one-step state prediction. The outputs published at t_k+1 act on the design model's state predicted at t_k+1 from the states at t_k (x, xd, or the Kalman estimate x(k|k), which then gives x(k+1|k)), sampled over the step with the damper force held at f_meas(t_k) and the ground acceleration held at the value ag_hat that the miss of the previous step's prediction implies (least squares over the states of floors 2..N; 0 at the first step and after a step-size change); x_hat, xd_hat are that prediction; the voltage law and identifier outputs use f_meas(t_k)"),
+        delay_compensation: Vr = t.boolean_parameter("delayCompensation", false, "Delayed controller (MRDamperControllerDelayed) only, no effect with direct feedthrough: compensate the one-sample delay by a one-step state prediction. The outputs published at t_k+1 act on the design model's state predicted at t_k+1 from the states at t_k (x, xd, or the Kalman estimate x(k|k), which then gives x(k+1|k)), sampled over the step with the force that predictionForce names held (by default the measured f_meas(t_k)) and the ground acceleration held at the value ag_hat that the miss of the previous step's prediction implies (least squares over the states of floors 2..N; 0 at the first step and after a step-size change); x_hat, xd_hat are that prediction; the voltage law and identifier outputs use f_meas(t_k)"),
+        // After delayCompensation, so that no value reference moves.
+        prediction_force: Vr = prediction_forces.parameter(t, "Delayed controller with delayCompensation only: the force the prediction holds over [t_k, t_k+1], the one acting there", PredictionForce::Measured),
     }
 }
 
@@ -186,6 +196,7 @@ pub fn describe(structure: &StructureFile, timing: Timing) -> Result<(ModelInfo,
     assert!((1..=MAX_STORIES).contains(&n));
     let mut t = VariableTable::with_units(crate::UNITS);
     let (force_laws, voltage_laws, feedbacks) = (force_laws(), voltage_laws(), feedbacks());
+    let prediction_forces = prediction_forces();
     let damper_spec = structure
         .damper()
         .expect("the [damper] table is checked by StructureFile::parse");
@@ -197,6 +208,7 @@ pub fn describe(structure: &StructureFile, timing: Timing) -> Result<(ModelInfo,
         &force_laws,
         &voltage_laws,
         &feedbacks,
+        &prediction_forces,
         &damper_spec,
         &derived,
         level.rho,
@@ -221,6 +233,7 @@ pub fn describe(structure: &StructureFile, timing: Timing) -> Result<(ModelInfo,
         force_laws.enumeration_type(),
         voltage_laws.enumeration_type(),
         feedbacks.enumeration_type(),
+        prediction_forces.enumeration_type(),
     ];
     Ok((
         ModelInfo::new(super::MODEL_IDENTIFIER, description, t, enumerations),
