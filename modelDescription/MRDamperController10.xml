@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{b784080b-a37d-595d-2ab4-03aaf9e315fc}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant), on the measured states or their Kalman estimate" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="MRDamperController" guid="{9b7ade0c-2dac-2727-b670-a3b292a60028}" description="Semi-active MR damper controller for the 10-story structure &quot;ten_story_lab&quot;: force law (bilinear H-infinity / LQR) and voltage law (adaptive inverse / fixed inverse / clipped on-off / constant), on the measured states or their Kalman estimate" version="0.1.0" generationTool="mr-isolation-fmu packer 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="MRDamperController" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
@@ -586,12 +586,12 @@
       <Real unit="N2.s" min="0" start="0.001"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="delayCompensation" valueReference="138" description="Delayed controller (MRDamperControllerDelayed) only, no effect with direct feedthrough: compensate the one-sample delay by a one-step state prediction. The outputs published at t_k+1 act on the design model&apos;s state predicted at t_k+1 from the states at t_k (x, xd, or the Kalman estimate x(k|k), which then gives x(k+1|k)), sampled over the step with the force that predictionForce names held (by default the measured f_meas(t_k)) and the ground acceleration held at the value ag_hat that the miss of the previous step&apos;s prediction implies (least squares over the states of floors 2..N; 0 at the first step and after a step-size change); x_hat, xd_hat are that prediction; the voltage law and identifier outputs use f_meas(t_k)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="delayCompensation" valueReference="138" description="Delayed controller (MRDamperControllerDelayed) only, no effect with direct feedthrough: compensate the one-sample delay by a one-step state prediction. The outputs published at t_k+1 act on the design model&apos;s state predicted at t_k+1 from the states at t_k (x, xd, or the Kalman estimate x(k|k), which then gives x(k+1|k)), sampled over the step with the force that predictionForce names held (by default f_meas(t_k) plus the identified change for the voltage step) and the ground acceleration held at the value ag_hat that the miss of the previous step&apos;s prediction implies (least squares over the states of floors 2..N; 0 at the first step and after a step-size change); x_hat, xd_hat are that prediction; the voltage law and identifier outputs use f_meas(t_k)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="predictionForce" valueReference="139" description="Delayed controller with delayCompensation only: the force the prediction holds over [t_k, t_k+1], the one acting there: 0 measured (measured force), 1 desired (published f_d), 2 semiActive (published f_sa)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="0" max="2" start="0"/>
+    <ScalarVariable name="predictionForce" valueReference="139" description="Delayed controller with delayCompensation only: the force the prediction holds over [t_k, t_k+1], the one acting there: 0 measured (measured force), 1 identified (measured force + identified voltage effect), 2 desired (published f_d), 3 semiActive (published f_sa)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="3" start="1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

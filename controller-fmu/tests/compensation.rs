@@ -115,9 +115,18 @@ fn f_d_run(c: &Ctrl, samples: &[[f64; 13]]) -> Vec<f64> {
     f_d
 }
 
+/// predictionForce: 0 measured, 1 identified (the default), 2 desired, 3 semiActive.
+const MEASURED: i32 = 0;
+const IDENTIFIED: i32 = 1;
+const DESIRED: i32 = 2;
+const SEMI_ACTIVE: i32 = 3;
+
+/// The law, the compensation, and predictionForce = measured: these samples' f_meas is the force
+/// over [t_k, t_k+1] (the actuator pulse), not a damper's.
 fn configure(c: &Ctrl, force_law: i32, compensated: bool) {
     assert_eq!(c.set_int("forceLaw", force_law), fmi2OK);
     assert_eq!(c.set_bool("delayCompensation", compensated), fmi2OK);
+    assert_eq!(c.set_int("predictionForce", MEASURED), fmi2OK);
 }
 
 /// Largest |a_k - b_k| over k >= 1, relative to the peak |b|.
@@ -429,7 +438,12 @@ fn ideal_loop(
         plant.step(&u, H).unwrap();
         f_before = u.f_act;
         let t = k as f64 * H;
-        assert_eq!(compensated.step(t, H), fmi2OK, "{}", compensated.last_error());
+        assert_eq!(
+            compensated.step(t, H),
+            fmi2OK,
+            "{}",
+            compensated.last_error()
+        );
         assert_eq!(truth.step(t, H), fmi2OK, "{}", truth.last_error());
     }
     (published, expected)
@@ -437,13 +451,19 @@ fn ideal_loop(
 
 #[test]
 fn driving_an_ideal_actuator_the_prediction_holds_the_published_force_and_is_exact() {
-    // predictionForce: 1 desired (f_d drives the actuator, case (i)), 2 semiActive (f_sa, (j)).
-    for (output, force, case) in [("f_d", 1, "i"), ("f_sa", 2, "j")] {
+    // predictionForce desired (f_d drives the actuator, case (i)), semiActive (f_sa, (j)).
+    for (output, force, case) in [("f_d", DESIRED, "i"), ("f_sa", SEMI_ACTIVE, "j")] {
         for (ag_name, blind) in [("ag = 0", vec![]), ("ag step", vec![AG_FROM + 1])] {
-            let ag = |k: usize| if ag_name == "ag step" { ag_step(k) } else { 0.0 };
+            let ag = |k: usize| {
+                if ag_name == "ag step" {
+                    ag_step(k)
+                } else {
+                    0.0
+                }
+            };
             let tag = format!("{case}-{}", blind.len());
             let (held, truth) = ideal_loop(output, force, ag, &format!("{tag}-held"));
-            let (measured, truth_m) = ideal_loop(output, 0, ag, &format!("{tag}-measured"));
+            let (measured, truth_m) = ideal_loop(output, MEASURED, ag, &format!("{tag}-measured"));
             let e_held = worst_but(&held, &truth, &blind);
             let e_measured = worst_but(&measured, &truth_m, &blind);
             println!(
@@ -455,4 +475,75 @@ fn driving_an_ideal_actuator_the_prediction_holds_the_published_force_and_is_exa
             assert!(e_measured > 1e-4, "({case}) {ag_name}: {e_measured:e}");
         }
     }
+}
+
+/// The closed loop with the MR damper (the plant's LuGre model, Table I; the proposed law,
+/// bilinear H-infinity + adaptive inverse): the delayed, compensated controller's v read at t_k
+/// drives the plant over [t_k, t_k+1]; ground acceleration 3 m/s2 at 1.5 Hz. Returns the RMS
+/// over the run of the miss of the published xd_hat[1] (the prediction for t_k made at t_k-1)
+/// against the plant's xd[1] at t_k, relative to the RMS one-step change of xd[1] (1: no better
+/// than no prediction).
+fn damper_loop_miss(prediction_force: i32, name: &str) -> f64 {
+    use semiactive::damper::LuGreParams;
+    let building = StructureFile::four_story_lab().building().unwrap();
+    let mut plant = IsolatedPlant::new(PlantConfig {
+        building,
+        damper: Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+        isolation_locked: false,
+        v_max: LuGreParams::V_MAX,
+        rel_tol: DEFAULT_REL_TOL,
+        abs_tol: DEFAULT_ABS_TOL,
+    })
+    .unwrap();
+    let c = delayed(&format!("damper-loop-{name}"));
+    assert_eq!(c.set_bool("delayCompensation", true), fmi2OK);
+    assert_eq!(c.set_int("predictionForce", prediction_force), fmi2OK);
+    let vrs = input_vrs(&c);
+    let mut out = PlantOutputs::zeros(4);
+    let mut scratch = vec![0.0; plant.dim()];
+    let mut v = 0.0;
+    let (mut miss, mut change, mut xd_before) = (0.0, 0.0, 0.0);
+    let steps = 3000;
+    for k in 0..=steps {
+        let t = k as f64 * H;
+        let mut u = PlantInputs {
+            ag: 3.0 * (2.0 * std::f64::consts::PI * 1.5 * t).sin(),
+            v,
+            f_act: 0.0,
+        };
+        plant.outputs(&u, &mut out, &mut scratch);
+        let mut vals = [0.0; 13];
+        vals[..4].copy_from_slice(&out.x);
+        vals[4..8].copy_from_slice(&out.xd);
+        vals[8..12].copy_from_slice(&out.a);
+        vals[12] = out.f;
+        set_all(&c, &vrs, &vals);
+        if k == 0 {
+            assert_eq!(c.enter_init(), fmi2OK);
+            assert_eq!(c.exit_init(), fmi2OK, "{}", c.last_error());
+        }
+        if k >= 2 {
+            miss += (c.get("xd_hat[1]") - out.xd[0]).powi(2);
+            change += (out.xd[0] - xd_before).powi(2);
+        }
+        xd_before = out.xd[0];
+        if k == steps {
+            break;
+        }
+        v = c.get("v");
+        u.v = v;
+        plant.step(&u, H).unwrap();
+        assert_eq!(c.step(t, H), fmi2OK, "{}", c.last_error());
+    }
+    (miss / change).sqrt()
+}
+
+#[test]
+fn with_the_damper_the_identified_voltage_effect_makes_the_prediction_better() {
+    let measured = damper_loop_miss(MEASURED, "measured");
+    let identified = damper_loop_miss(IDENTIFIED, "identified");
+    println!("MR damper loop, RMS miss of xd_hat[1] / RMS one-step change: f_meas held {measured:.3}, identified {identified:.3}");
+    // Measured: 1.270 holding f_meas (worse than no prediction: the force under the new voltage
+    // is not the force at t_k), 0.046 with the identified change for the voltage step.
+    assert!(identified < 0.5 * measured, "{identified} vs {measured}");
 }

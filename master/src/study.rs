@@ -201,7 +201,7 @@ fn case_list(cases: &[Case]) -> String {
 }
 
 /// Refuse a user parameter that a case sets itself (it would be overwritten without a word): any
-/// name of [`Case::setup`] of any case, in `plant` (`--param`) or `controller` (`--ctrl`), the
+/// name of [`Case::setup`] of any of `cases`, in `plant` (`--param`) or `controller` (`--ctrl`), the
 /// message naming the parameter and the cases that own it. `damperModel` is the user's choice for
 /// the damper cases: refused only when none of `cases` has a damper, or when it is 0 (no damper)
 /// while one has. `options` name where the plant's and the controller's names come from in
@@ -221,8 +221,10 @@ pub fn check_user_parameters(
         };
         format!("{option} {name}: {who}; leave it out")
     };
+    // Only the cases run: a name that the others set (predictionForce of (i), (j)) is the
+    // user's for these.
     let owners = |name: &str, of: fn(&CaseSetup) -> Vec<&'static str>| -> Vec<Case> {
-        ALL_CASES
+        cases
             .iter()
             .copied()
             .filter(|c| of(&c.setup(1.0)).contains(&name))

@@ -270,6 +270,7 @@ const REFUSED: &[(&[&str], &str)] = &[
     (&["study", "--ctrl", "voltageLaw=2"], "--ctrl voltageLaw: every case of the study sets it itself"),
     (&["study", "--ctrl", "forceLaw=1"], "--ctrl forceLaw: every case"),
     (&["study", "--ctrl", "vConst=1"], "--ctrl vConst: the cases (c), (e) set it themselves"),
+    (&["study", "--cases", "dj", "--ctrl", "predictionForce=0"], "--ctrl predictionForce: the cases (j) set it themselves"),
     (&["study", "--param", "isolationLocked=true"], "--param isolationLocked: every case"),
     (&["study", "--cases", "abij", "--param", "damperModel=2"], "--param damperModel: the cases (a), (b), (i), (j) run without a damper"),
     (&["study", "--param", "damperModel=0"], "--param damperModel=0 would leave the damper cases (c), (d), (e), (f), (g), (h) without a damper"),

@@ -82,8 +82,8 @@ pub struct ControllerConfig {
     /// The delayed controller's compensation: [`MrDamperController::advance`] also predicts the
     /// states at t_k + h, which [`MrDamperController::predicted_states`] gives.
     pub delay_compensation: bool,
-    /// The force the compensation's prediction holds over the step (read by the caller of
-    /// [`MrDamperController::advance_holding`], which knows the published outputs).
+    /// The force the compensation's prediction holds over the step
+    /// ([`MrDamperController::force_over_step`]).
     pub prediction_force: PredictionForce,
 }
 
@@ -100,7 +100,7 @@ impl Default for ControllerConfig {
             feedback: Feedback::FullState,
             kalman: KalmanNoise::default(),
             delay_compensation: false,
-            prediction_force: PredictionForce::Measured,
+            prediction_force: PredictionForce::Identified,
         }
     }
 }
@@ -406,10 +406,39 @@ impl MrDamperController {
         self.advance_holding(u, v_command, u.f_meas, h)
     }
 
+    /// The force acting over [t_k, t_k+1] as the configured [`PredictionForce`] estimates it, for
+    /// [`MrDamperController::advance_holding`], after [`MrDamperController::measure`] at t_k
+    /// and before the advance: f_meas, f_meas plus the identified change for the voltage step
+    /// from the one that acted up to t_k to `v_command`, or the `f_d` / `f_sa` published for
+    /// this step (the delayed controller's outputs of the previous doStep).
+    pub fn force_over_step(
+        &self,
+        u: &ControllerInputs,
+        v_command: f64,
+        f_d: f64,
+        f_sa: f64,
+    ) -> f64 {
+        match self.config.prediction_force {
+            PredictionForce::Measured => u.f_meas,
+            PredictionForce::Identified => {
+                let xd = self.states(u).1[0];
+                u.f_meas
+                    + self.voltage.force_change_with_voltage(
+                        xd,
+                        u.f_meas,
+                        self.v_acting(u),
+                        v_command,
+                    )
+            }
+            PredictionForce::Desired => f_d,
+            PredictionForce::SemiActive => f_sa,
+        }
+    }
+
     /// [`MrDamperController::advance`] with the delay compensation's prediction holding `f_step`
-    /// over the step: the force acting over [t_k, t_k+1] as far as the caller knows it
-    /// ([`PredictionForce::held`]; `advance` holds f_meas). Nothing else uses `f_step`: the
-    /// identifier and the Kalman filter keep the measured force.
+    /// over the step: the force acting over [t_k, t_k+1] ([`MrDamperController::force_over_step`];
+    /// `advance` holds f_meas). Nothing else uses `f_step`: the identifier and the Kalman filter
+    /// keep the measured force.
     pub fn advance_holding(
         &mut self,
         u: &ControllerInputs,

@@ -571,33 +571,25 @@ pub fn ground_input(building: &ShearBuilding) -> DVector<f64> {
 }
 
 /// The force the delay compensation's prediction holds over the step [t_k, t_k+1] (the
-/// controller FMU's `predictionForce`): the one that acts there. With the delayed controller the
-/// plant is driven over that step by the outputs the controller published in the previous doStep,
-/// so an ideal actuator's force is known exactly (its own f_d or f_sa); the MR damper's, under the
-/// new voltage, is not, and its force at t_k is the estimate. The measured force of an ideal
-/// actuator is the one of the step before: holding it makes the prediction one step late, and with
-/// the bilinear law's amplitude-dependent gain that loop diverges on strong shaking (El Centro at
-/// 3 m/s2, h = 1 ms, case (i)), while holding f_d recovers the feedthrough result.
+/// controller FMU's `predictionForce`): the one that acts there, as far as the controller knows
+/// it ([`crate::controller::MrDamperController::force_over_step`]). With the delayed controller
+/// the plant is driven over that step by the outputs published in the previous doStep, so an
+/// ideal actuator's force is known exactly (the controller's own f_d or f_sa), while every master
+/// gives as f_meas(t_k) the force of the step before. The MR damper's force under the new
+/// voltage is not measured yet: its force at t_k plus the identified model's change for the
+/// voltage step estimates it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum PredictionForce {
-    /// The measured force f_meas(t_k) (the MR damper: its force under the new voltage is unknown).
-    #[default]
+    /// f_meas(t_k), the force at the last sample.
     Measured,
+    /// f_meas(t_k) plus the identified model's change of the damper force for the voltage step
+    /// at t_k (the MR damper driven by v).
+    #[default]
+    Identified,
     /// The controller's f_d published for this step (an ideal actuator driven by f_d, case (i)).
     Desired,
     /// The controller's f_sa published for this step (an ideal device driven by f_sa, case (j)).
     SemiActive,
-}
-
-impl PredictionForce {
-    /// The force held over the step: `f_meas`, or the published `f_d` / `f_sa` now acting.
-    pub fn held(self, f_meas: f64, f_d: f64, f_sa: f64) -> f64 {
-        match self {
-            PredictionForce::Measured => f_meas,
-            PredictionForce::Desired => f_d,
-            PredictionForce::SemiActive => f_sa,
-        }
-    }
 }
 
 impl Selector for PredictionForce {
@@ -608,11 +600,18 @@ impl Selector for PredictionForce {
             index: 0,
             name: "measured",
             label: "measured force",
-            description: "f_meas at t_k (the MR damper drives the plant)",
+            description: "f_meas at t_k, the force at the last sample",
+        },
+        Choice {
+            value: PredictionForce::Identified,
+            index: 1,
+            name: "identified",
+            label: "measured force + identified voltage effect",
+            description: "f_meas at t_k plus the identified damper model's change of force for the voltage step at t_k (the MR damper driven by v)",
         },
         Choice {
             value: PredictionForce::Desired,
-            index: 1,
+            index: 2,
             name: "desired",
             label: "published f_d",
             description:
@@ -620,7 +619,7 @@ impl Selector for PredictionForce {
         },
         Choice {
             value: PredictionForce::SemiActive,
-            index: 2,
+            index: 3,
             name: "semiActive",
             label: "published f_sa",
             description:

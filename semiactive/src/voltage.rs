@@ -234,6 +234,23 @@ impl VoltageController {
         }
     }
 
+    /// The change of the damper force the law's model gives for a voltage step from `v_from` to
+    /// `v_to` at this sample (velocity `xd` [m/s], measured force `f_meas` \[N\]), z and x'
+    /// held: (theta_2 z_hat + theta_5 x') (v_to - v_from), the voltage terms of eq. (13)'s
+    /// regressor phi = [z, z v, -|x'| z, x', x' v] (sigma0b z + sigma2b x' per volt). The
+    /// model is the one the law inverts: the frozen observer's with the fixed inverse, else the
+    /// adaptive identifier's. Changes nothing.
+    pub fn force_change_with_voltage(&self, xd: f64, f_meas: f64, v_from: f64, v_to: f64) -> f64 {
+        let id = if self.cfg.law == VoltageLaw::FixedInverse {
+            &self.fixed
+        } else {
+            &self.adaptive
+        };
+        let theta = id.theta();
+        let z = id.z_hat_at(xd, v_from, f_meas);
+        (theta[1] * z + theta[4] * xd) * (v_to - v_from)
+    }
+
     /// Advance the identifier and the frozen observer over one sample (see
     /// [`Identifier::update`]).
     pub fn update(&mut self, xd: f64, v: f64, f_meas: f64, dt: f64) {

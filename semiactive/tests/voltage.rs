@@ -3,7 +3,7 @@
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use semiactive::damper::LuGreParams;
-use semiactive::identification::{theta_from_params, IdentifierConfig, PAPER_L};
+use semiactive::identification::{theta_from_params, IdentifierConfig, PAPER_L, STATE_LEN};
 use semiactive::integrator::Dopri5;
 use semiactive::voltage::{
     clipped_on_off, inverse_voltage, VoltageController, VoltageLaw, VoltageLawConfig,
@@ -259,4 +259,50 @@ fn adaptation_improves_force_tracking() {
     assert!(adaptive_l < 0.02, "{adaptive_l}");
     assert!(fixed > 3.0 * adaptive, "{fixed} vs {adaptive}");
     assert!(on_off > fixed);
+}
+
+#[test]
+fn the_force_change_for_a_voltage_step_is_the_damper_models() {
+    // With the true parameters and z held, force_change_with_voltage (the delay compensation's
+    // `identified` force) equals LuGreParams::force (independent code) at the new voltage minus
+    // at the old one, for the adaptive identifier's model and the fixed inverse's.
+    let theta = theta_from_params(&TRUTH);
+    let zmax = TRUTH.fc / TRUTH.sigma0a;
+    let mut rng = ChaCha8Rng::seed_from_u64(12);
+    let mut worst: f64 = 0.0;
+    for law in [VoltageLaw::AdaptiveInverse, VoltageLaw::FixedInverse] {
+        // Both models start from the true parameters (the fixed inverse's stay there).
+        let mut ctrl = VoltageController::new(
+            VoltageLawConfig {
+                law,
+                ..Default::default()
+            },
+            IdentifierConfig::with_initial(TRUTH),
+        )
+        .unwrap();
+        for _ in 0..5_000 {
+            let z = rng.gen_range(-zmax..zmax);
+            let xd = rng.gen_range(-0.1..0.1);
+            let (v_from, v_to) = (rng.gen_range(0.0..VMAX), rng.gen_range(0.0..VMAX));
+            // set_estimates forgets the previous sample, so z_hat_at is this z.
+            ctrl.identifier_mut().set_estimates(theta, z);
+            if law == VoltageLaw::FixedInverse {
+                // the fixed inverse's own observer at this z: the adaptive one's state copied
+                // into it (the same true parameters)
+                let mut s = ctrl.state();
+                let (adaptive, fixed) = s.split_at_mut(STATE_LEN);
+                fixed.copy_from_slice(adaptive);
+                ctrl.set_state(&s).unwrap();
+                ctrl.identifier_mut()
+                    .set_estimates([0.5 * theta[0]; 5], 0.0);
+                assert_eq!(ctrl.fixed_observer().z_hat(), z);
+            }
+            let want = TRUTH.force(z, xd, v_to) - TRUTH.force(z, xd, v_from);
+            let got = ctrl.force_change_with_voltage(xd, 0.0, v_from, v_to);
+            let scale = TRUTH.force(zmax, 0.1, VMAX);
+            worst = worst.max((got - want).abs() / scale);
+        }
+    }
+    println!("worst |error| {worst:e} of the largest force");
+    assert!(worst < 1e-12, "{worst:e}");
 }

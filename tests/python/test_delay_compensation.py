@@ -57,12 +57,14 @@ def held_ag(A, b, e, before, state):
     return np.linalg.lstsq(gamma_ag[rows, None], miss[rows], rcond=None)[0][0]
 
 
-# predictionForce: the force held over [t_k, t_k+1] is f_meas(t_k) (0, the damper), or the f_d
-# (1) / f_sa (2) the compensated controller published for that step (read at t_k before doStep).
-HELD_OUTPUT = {1: "f_d", 2: "f_sa"}
+# predictionForce: the force held over [t_k, t_k+1] is f_meas(t_k) (0), or the f_d (2) / f_sa (3)
+# the compensated controller published for that step (read at t_k before doStep). (1, identified,
+# adds the damper model's voltage effect: controller-fmu/tests/compensation.rs and
+# semiactive/tests/voltage.rs.)
+HELD_OUTPUT = {2: "f_d", 3: "f_sa"}
 
 
-@pytest.mark.parametrize("prediction_force", [0, 1, 2], ids=["measured", "desired", "semiActive"])
+@pytest.mark.parametrize("prediction_force", [0, 2, 3], ids=["measured", "desired", "semiActive"])
 @pytest.mark.parametrize("feedback", [0, 1], ids=["fullState", "kalman"])
 @pytest.mark.parametrize("name,fmu", [("four_story_lab", "MRDamperControllerDelayed.fmu"),
                                       ("ten_story_lab", "MRDamperController10Delayed.fmu")])

@@ -54,10 +54,14 @@ computes the laws from the inputs at t_k and publishes them for t_k+1 (a one-sam
 so Jacobi and Gauss-Seidel masters give the same results. With <code>delayCompensation</code> = true it
 publishes instead the laws on the state predicted at t_k+1:</p>
 <pre>
-x_p(k+1|k) = Phi x_p(k) + gamma f_meas(t_k) + gamma_ag ag_hat(k)
+x_p(k+1|k) = Phi x_p(k) + gamma f_k + gamma_ag ag_hat(k)
+f_k: the force acting over [t_k, t_k+1] (predictionForce):
+     identified (default): f_meas(t_k) + (theta[2] z_hat + theta[5] x1') (v_k - v_k-1)   (the identified
+                 damper model's change of force for the voltage step; eq. (13)'s voltage terms)
+     measured: f_meas(t_k);  desired / semiActive: the f_d / f_sa published for this step (ideal actuator)
 Phi = exp(A h), gamma = int_0^h exp(A s) ds b, gamma_ag = int_0^h exp(A s) ds e   (e: -1 on every floor's velocity)
-ag_hat(k) = gamma_ag^T W e_k / gamma_ag^T W gamma_ag,  e_k = x_p(k) - (Phi x_p(k-1) + gamma f_meas(t_k-1))
-            (W: 1 on the states of floors 2..N, 0 on x[1], xd[1], where the held damper force's error lands)
+ag_hat(k) = gamma_ag^T W e_k / gamma_ag^T W gamma_ag,  e_k = x_p(k) - (Phi x_p(k-1) + gamma f_k-1)
+            (W: 1 on the states of floors 2..N, 0 on x[1], xd[1], where the held force's error lands)
             (the ground acceleration the previous step's miss implies; 0 at the first step and after a step-size change)
 x_p(k) = [x; xd] (fullState) or x(k|k) (kalman: the filter's own x(k+1|k) + gamma_ag ag_hat; the filter is unchanged)
 x_hat, xd_hat = x_p(k+1|k)

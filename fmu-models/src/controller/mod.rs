@@ -285,14 +285,11 @@ impl Model for MrDamperControllerFmu {
                 self.write_outputs(c, values);
             }
         }
-        // The prediction holds the force acting over this step: f_meas, or (an ideal actuator)
-        // the f_d / f_sa published in the previous doStep, which the plant now applies.
+        // The prediction holds the force acting over this step (predictionForce): the published
+        // f_d / f_sa are the outputs of the previous doStep, which the plant now applies.
         let u = self.inputs(values);
         let l = &self.layout;
-        let f_step = c
-            .config()
-            .prediction_force
-            .held(u.f_meas, values[l.f_d], values[l.f_sa]);
+        let f_step = c.force_over_step(&u, v, values[l.f_d], values[l.f_sa]);
         if let Err(why) = c.advance_holding(&u, v, f_step, h) {
             return StepOutcome::Discard(why);
         }
