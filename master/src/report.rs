@@ -372,37 +372,46 @@ pub fn comparison_table(
 /// `case,label,metric,feedthrough,delayed,compensated,delayed_ratio,compensated_ratio,recovered`
 /// (ratios to feedthrough, empty where it is 0; recovered = (delayed - compensated) / (delayed -
 /// feedthrough), the share of the delay's change the compensation takes back: 1 all of it, 0
-/// none, < 0 further off; empty where the delay changes nothing).
+/// none, < 0 further off; empty where the delay changes nothing). A case whose delayed or
+/// compensated run failed keeps its rows, with that run's columns (and what needs them) empty;
+/// a case whose feedthrough run failed has none.
 pub fn write_compensation_csv(
     path: &Path,
     feedthrough: &[(Case, Metrics)],
     delayed: &[(Case, Metrics)],
     compensated: &[(Case, Metrics)],
 ) -> Result<(), String> {
-    let ratio = |x: f64, of: f64| {
-        if of != 0.0 {
-            format!("{}", x / of)
-        } else {
-            String::new()
-        }
+    let ratio = |x: Option<f64>, of: Option<f64>| match (x, of) {
+        (Some(x), Some(of)) if of != 0.0 => format!("{}", x / of),
+        _ => String::new(),
+    };
+    let value = |x: Option<f64>| x.map_or(String::new(), |x| format!("{x}"));
+    let figures_of = |run: &[(Case, Metrics)], case: Case| {
+        run.iter().find(|(k, _)| *k == case).map(|(_, m)| {
+            m.figures()
+                .into_iter()
+                .map(|(_, x)| x)
+                .collect::<Vec<f64>>()
+        })
     };
     let mut s = String::from(
         "case,label,metric,feedthrough,delayed,compensated,delayed_ratio,compensated_ratio,recovered\n",
     );
-    for (case, f, d) in paired(feedthrough, delayed) {
-        let Some((_, c)) = compensated.iter().find(|(k, _)| *k == case) else {
-            continue;
-        };
-        let figures = f.figures().into_iter().zip(d.figures()).zip(c.figures());
-        for (((name, a), (_, b)), (_, p)) in figures {
+    for (case, f) in feedthrough {
+        let (d, c) = (figures_of(delayed, *case), figures_of(compensated, *case));
+        for (i, (name, a)) in f.figures().into_iter().enumerate() {
+            let b = d.as_ref().map(|d| d[i]);
+            let p = c.as_ref().map(|c| c[i]);
             let _ = writeln!(
                 s,
-                "{},\"{}\",{name},{a},{b},{p},{},{},{}",
+                "{},\"{}\",{name},{a},{},{},{},{},{}",
                 case.letter(),
                 case.label(),
-                ratio(b, a),
-                ratio(p, a),
-                ratio(b - p, b - a)
+                value(b),
+                value(p),
+                ratio(b, Some(a)),
+                ratio(p, Some(a)),
+                ratio(b.zip(p).map(|(b, p)| b - p), b.map(|b| b - a))
             );
         }
     }

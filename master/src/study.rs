@@ -512,6 +512,24 @@ pub fn write_study(
     out: &Path,
     decimation: usize,
 ) -> Result<Vec<(Case, Metrics)>, String> {
+    let (ok, failed) = write_study_keeping_failures(cfg, cases, motion_name, out, decimation)?;
+    if failed.is_empty() {
+        Ok(ok)
+    } else {
+        Err(failed.join("\n"))
+    }
+}
+
+/// [`write_study`], returning the metrics of the cases that ran through and, separately, the
+/// error of each case that failed (its rows before the failure written too); `Err` only for what
+/// stops the whole study (an output that cannot be written).
+pub fn write_study_keeping_failures(
+    cfg: &StudyConfig,
+    cases: &[Case],
+    motion_name: &str,
+    out: &Path,
+    decimation: usize,
+) -> Result<(Vec<(Case, Metrics)>, Vec<String>), String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let t0 = std::time::Instant::now();
     let results = run_cases_with(cfg, cases, available_threads(), run_case_keeping_partial);
@@ -558,11 +576,7 @@ pub fn write_study(
     let plots = crate::plots::write_study_plots(out, motion_name, cfg.stories, &for_plots)?;
     crate::plots::print_written(&plots);
     println!("{} cases in {elapsed:.2} s; metrics in {1}/metrics.csv and {1}/summary.json, trajectories in {1}/case_*.csv", ok.len(), out.display());
-    if failed.is_empty() {
-        Ok(ok)
-    } else {
-        Err(failed.join("\n"))
-    }
+    Ok((ok, failed))
 }
 
 /// `cosim study --controller-delay`: the study with the controller as configured into `out`,
@@ -583,19 +597,33 @@ pub fn write_delay_study(
         controller_fmu: crate::ssp::delayed_controller(&cfg.controller_fmu)?,
         ..cfg.clone()
     };
+    // A case that fails in one run (a law the delay destabilizes: its input leaves the
+    // controller's range) is a finding, not the end: every run goes on, the comparisons hold the
+    // cases that ran, the failures are listed at the end (and make the command fail).
+    let mut failures = Vec::new();
+    let mut keep = |run: &str, (ok, failed): (Vec<(Case, Metrics)>, Vec<String>)| {
+        failures.extend(failed.into_iter().map(|e| format!("{run}: {e}")));
+        ok
+    };
     println!("== Controller with direct feedthrough (SPEC 4)");
-    let now = write_study(cfg, cases, motion_name, out, decimation)?;
+    let now = keep(
+        "feedthrough",
+        write_study_keeping_failures(cfg, cases, motion_name, out, decimation)?,
+    );
     println!(
         "\n== Controller with a one-sample computation delay ({})",
         delayed.controller_fmu.display()
     );
-    let late = write_study(
-        &delayed,
-        cases,
-        motion_name,
-        &out.join("delayed"),
-        decimation,
-    )?;
+    let late = keep(
+        "delayed",
+        write_study_keeping_failures(
+            &delayed,
+            cases,
+            motion_name,
+            &out.join("delayed"),
+            decimation,
+        )?,
+    );
     let mut compensated = delayed.clone();
     compensated
         .controller_parameters
@@ -603,13 +631,16 @@ pub fn write_delay_study(
     println!(
         "\n== The delayed controller with delayCompensation = true (one-step state prediction)"
     );
-    let predicted = write_study(
-        &compensated,
-        cases,
-        motion_name,
-        &out.join("compensated"),
-        decimation,
-    )?;
+    let predicted = keep(
+        "compensated",
+        write_study_keeping_failures(
+            &compensated,
+            cases,
+            motion_name,
+            &out.join("compensated"),
+            decimation,
+        )?,
+    );
     println!("\nFeedthrough against the delayed controller (ratio delayed / feedthrough):");
     println!("{}", report::comparison_table(&now, &late, "dly/ft"));
     println!(
@@ -622,7 +653,16 @@ pub fn write_delay_study(
         &late,
         ("feedthrough", "delayed"),
     )?;
-    report::write_compensation_csv(&out.join("delay_compensation.csv"), &now, &late, &predicted)
+    report::write_compensation_csv(&out.join("delay_compensation.csv"), &now, &late, &predicted)?;
+    if failures.is_empty() {
+        Ok(())
+    } else {
+        println!("\nCases that failed (left out of the comparisons above and of the CSV files; their rows before the failure are in the case CSVs):");
+        for f in &failures {
+            println!("  {}", f.lines().next().unwrap_or(f));
+        }
+        Err(failures.join("\n"))
+    }
 }
 
 /// `cosim study --feedback both`: the study with the controller parameters `full` (full-state

@@ -782,6 +782,58 @@ fn passive_on_holds_the_vmax_of_the_controller_it_runs_with() {
     }
 }
 
+/// `study --controller-delay` when the delay destabilizes a law: ideal active (i) at h = 2 ms on
+/// 2 m/s2 RMS of random motion diverges with the uncompensated delayed controller (a[1] leaves
+/// the controller's input range) and not with the compensated one. The study goes on: the
+/// compensated run is made, the comparison CSV keeps (i) with the delayed columns empty, the
+/// failure is listed and the command exits with 1.
+#[test]
+fn controller_delay_goes_on_past_a_case_the_delay_destabilizes() {
+    let d = tmp("delay-unstable");
+    let args = [
+        "study",
+        "--controller-delay",
+        "--cases",
+        "ci",
+        "--rms",
+        "2",
+        "--duration",
+        "4",
+        "--step",
+        "0.002",
+        "--out",
+        d.to_str().unwrap(),
+    ];
+    let (code, stdout, err) = cosim(&args);
+    assert_eq!(code, 1, "{stdout}\n{err}");
+    assert!(stdout.contains("Cases that failed"), "{stdout}");
+    assert!(stdout.contains("delayed: case (i)"), "{stdout}");
+    assert!(err.contains("outside its allowed range"), "{err}");
+    assert!(!stdout.contains("compensated: case (i)"), "{stdout}");
+    assert!(d.join("compensated/case_i.csv").is_file());
+    let csv = std::fs::read_to_string(d.join("delay_compensation.csv")).unwrap();
+    let rows = |case: &str| -> Vec<Vec<String>> {
+        csv.lines()
+            .filter(|l| l.starts_with(&format!("{case},")))
+            .map(|l| l.rsplit(',').take(6).map(String::from).collect())
+            .collect()
+    };
+    let (c, i) = (rows("c"), rows("i"));
+    assert!(c.len() >= 10 && i.len() == c.len(), "{c:?} {i:?}");
+    for row in &i {
+        // reversed: recovered, compensated_ratio, delayed_ratio, compensated, delayed, feedthrough
+        assert!(
+            row[0].is_empty() && row[2].is_empty() && row[4].is_empty(),
+            "{row:?}"
+        );
+        assert!(
+            row[3].parse::<f64>().is_ok() && row[5].parse::<f64>().is_ok(),
+            "{row:?}"
+        );
+    }
+    assert!(c.iter().all(|row| !row[4].is_empty()), "{c:?}");
+}
+
 /// `study --controller-delay` (issue 14): the cases again with the delayed controller, side by
 /// side. Passive-off (c) holds v at 0, so the delay cannot change it (every ratio exactly 1); the
 /// proposed law (d) feeds back, so it must change; with --feedback both it is refused.
