@@ -520,6 +520,9 @@ pub fn write_study(
     }
 }
 
+/// The metrics of the cases of a study that ran through, and the error of each that failed.
+pub type StudyRun = (Vec<(Case, Metrics)>, Vec<String>);
+
 /// [`write_study`], returning the metrics of the cases that ran through and, separately, the
 /// error of each case that failed (its rows before the failure written too); `Err` only for what
 /// stops the whole study (an output that cannot be written).
@@ -529,7 +532,7 @@ pub fn write_study_keeping_failures(
     motion_name: &str,
     out: &Path,
     decimation: usize,
-) -> Result<(Vec<(Case, Metrics)>, Vec<String>), String> {
+) -> Result<StudyRun, String> {
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     let t0 = std::time::Instant::now();
     let results = run_cases_with(cfg, cases, available_threads(), run_case_keeping_partial);
@@ -601,7 +604,7 @@ pub fn write_delay_study(
     // controller's range) is a finding, not the end: every run goes on, the comparisons hold the
     // cases that ran, the failures are listed at the end (and make the command fail).
     let mut failures = Vec::new();
-    let mut keep = |run: &str, (ok, failed): (Vec<(Case, Metrics)>, Vec<String>)| {
+    let mut keep = |run: &str, (ok, failed): StudyRun| {
         failures.extend(failed.into_iter().map(|e| format!("{run}: {e}")));
         ok
     };
