@@ -60,21 +60,38 @@ fn plant_run() -> Vec<[f64; 13]> {
     plant_run_with(|_| 0.0)
 }
 
-/// As [`plant_run`] with the ground acceleration `ag(k)` held over [t_k, t_k+1].
-fn plant_run_with(ag: impl Fn(usize) -> f64) -> Vec<[f64; 13]> {
+/// The four-story lab plant with `damper` (its vMax `v_max`), the isolation layer displaced by
+/// `x1` [m] at rest, the default integrator tolerances.
+fn lab_plant(damper: Damper, v_max: f64, x1: f64) -> IsolatedPlant {
     let building = StructureFile::four_story_lab().building().unwrap();
     let mut plant = IsolatedPlant::new(PlantConfig {
         building,
-        damper: Damper::None,
+        damper,
         isolation_locked: false,
-        v_max: 0.0,
+        v_max,
         rel_tol: DEFAULT_REL_TOL,
         abs_tol: DEFAULT_ABS_TOL,
     })
     .unwrap();
     let mut y = plant.state().to_vec();
-    y[0] = 5e-3;
+    y[0] = x1;
     plant.set_state(&y).unwrap();
+    plant
+}
+
+/// The controller's inputs from the plant's outputs: x, xd, a, then `f_meas`.
+fn measured(out: &PlantOutputs, f_meas: f64) -> [f64; 13] {
+    let mut vals = [0.0; 13];
+    vals[..4].copy_from_slice(&out.x);
+    vals[4..8].copy_from_slice(&out.xd);
+    vals[8..12].copy_from_slice(&out.a);
+    vals[12] = f_meas;
+    vals
+}
+
+/// As [`plant_run`] with the ground acceleration `ag(k)` held over [t_k, t_k+1].
+fn plant_run_with(ag: impl Fn(usize) -> f64) -> Vec<[f64; 13]> {
+    let mut plant = lab_plant(Damper::None, 0.0, 5e-3);
     let mut out = PlantOutputs::zeros(4);
     let mut scratch = vec![0.0; plant.dim()];
     (0..=STEPS)
@@ -85,11 +102,7 @@ fn plant_run_with(ag: impl Fn(usize) -> f64) -> Vec<[f64; 13]> {
                 f_act: pulse(k),
             };
             plant.outputs(&u, &mut out, &mut scratch);
-            let mut vals = [0.0; 13];
-            vals[..4].copy_from_slice(&out.x);
-            vals[4..8].copy_from_slice(&out.xd);
-            vals[8..12].copy_from_slice(&out.a);
-            vals[12] = u.f_act;
+            let vals = measured(&out, u.f_act);
             if k < STEPS {
                 plant.step(&u, H).unwrap();
             }
@@ -383,19 +396,7 @@ fn ideal_loop(
     ag: impl Fn(usize) -> f64,
     name: &str,
 ) -> (Vec<f64>, Vec<f64>) {
-    let building = StructureFile::four_story_lab().building().unwrap();
-    let mut plant = IsolatedPlant::new(PlantConfig {
-        building,
-        damper: Damper::None,
-        isolation_locked: false,
-        v_max: 0.0,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    })
-    .unwrap();
-    let mut y = plant.state().to_vec();
-    y[0] = 5e-3;
-    plant.set_state(&y).unwrap();
+    let mut plant = lab_plant(Damper::None, 0.0, 5e-3);
     let compensated = delayed(&format!("loop-{name}"));
     let truth = Ctrl::instantiate(&format!("loop-truth-{name}"));
     configure(&compensated, 1, true);
@@ -416,11 +417,7 @@ fn ideal_loop(
             f_act: f_before,
         };
         plant.outputs(&u, &mut out, &mut scratch);
-        let mut vals = [0.0; 13];
-        vals[..4].copy_from_slice(&out.x);
-        vals[4..8].copy_from_slice(&out.xd);
-        vals[8..12].copy_from_slice(&out.a);
-        vals[12] = f_before;
+        let vals = measured(&out, f_before);
         set_all(&compensated, &vrs, &vals);
         set_all(&truth, &truth_vrs, &vals);
         if k == 0 {
@@ -485,16 +482,11 @@ fn driving_an_ideal_actuator_the_prediction_holds_the_published_force_and_is_exa
 /// than no prediction).
 fn damper_loop_miss(prediction_force: i32, name: &str) -> f64 {
     use semiactive::damper::LuGreParams;
-    let building = StructureFile::four_story_lab().building().unwrap();
-    let mut plant = IsolatedPlant::new(PlantConfig {
-        building,
-        damper: Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
-        isolation_locked: false,
-        v_max: LuGreParams::V_MAX,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    })
-    .unwrap();
+    let mut plant = lab_plant(
+        Damper::LuGre(LuGreParams::TABLE_I_CONVERGED),
+        LuGreParams::V_MAX,
+        0.0,
+    );
     let c = delayed(&format!("damper-loop-{name}"));
     assert_eq!(c.set_bool("delayCompensation", true), fmi2OK);
     assert_eq!(c.set_int("predictionForce", prediction_force), fmi2OK);
@@ -512,11 +504,7 @@ fn damper_loop_miss(prediction_force: i32, name: &str) -> f64 {
             f_act: 0.0,
         };
         plant.outputs(&u, &mut out, &mut scratch);
-        let mut vals = [0.0; 13];
-        vals[..4].copy_from_slice(&out.x);
-        vals[4..8].copy_from_slice(&out.xd);
-        vals[8..12].copy_from_slice(&out.a);
-        vals[12] = out.f;
+        let vals = measured(&out, out.f);
         set_all(&c, &vrs, &vals);
         if k == 0 {
             assert_eq!(c.enter_init(), fmi2OK);
