@@ -602,7 +602,8 @@ pub fn write_delay_study(
     };
     // A case that fails in one run (a law the delay destabilizes: its input leaves the
     // controller's range) is a finding, not the end: every run goes on, the comparisons hold the
-    // cases that ran, the failures are listed at the end (and make the command fail).
+    // cases that ran (delay_compensation.csv every case with a feedthrough run), the failures are
+    // listed at the end (and make the command fail).
     let mut failures = Vec::new();
     let mut keep = |run: &str, (ok, failed): StudyRun| {
         failures.extend(failed.into_iter().map(|e| format!("{run}: {e}")));
@@ -660,7 +661,7 @@ pub fn write_delay_study(
     if failures.is_empty() {
         Ok(())
     } else {
-        println!("\nCases that failed (left out of the comparisons above and of the CSV files; their rows before the failure are in the case CSVs):");
+        println!("\nCases that failed (left out of the tables above and of delay_comparison.csv; in delay_compensation.csv the failed run's columns are empty; the rows before the failure are in the case CSVs):");
         for f in &failures {
             println!("  {}", f.lines().next().unwrap_or(f));
         }
