@@ -782,6 +782,15 @@ fn passive_on_holds_the_vmax_of_the_controller_it_runs_with() {
     }
 }
 
+/// The rows of `case` in a delay_compensation.csv, each its last six columns reversed:
+/// recovered, compensated_ratio, delayed_ratio, compensated, delayed, feedthrough.
+fn compensation_rows(csv: &str, case: &str) -> Vec<Vec<String>> {
+    csv.lines()
+        .filter(|l| l.starts_with(&format!("{case},")))
+        .map(|l| l.rsplit(',').take(6).map(String::from).collect())
+        .collect()
+}
+
 /// `study --controller-delay` when the delay destabilizes a law: ideal active (i) at h = 2 ms on
 /// 2 m/s2 RMS of random motion diverges with the uncompensated delayed controller (a[1] leaves
 /// the controller's input range) and not with the compensated one. The study goes on: the
@@ -812,13 +821,7 @@ fn controller_delay_goes_on_past_a_case_the_delay_destabilizes() {
     assert!(!stdout.contains("compensated: case (i)"), "{stdout}");
     assert!(d.join("compensated/case_i.csv").is_file());
     let csv = std::fs::read_to_string(d.join("delay_compensation.csv")).unwrap();
-    let rows = |case: &str| -> Vec<Vec<String>> {
-        csv.lines()
-            .filter(|l| l.starts_with(&format!("{case},")))
-            .map(|l| l.rsplit(',').take(6).map(String::from).collect())
-            .collect()
-    };
-    let (c, i) = (rows("c"), rows("i"));
+    let (c, i) = (compensation_rows(&csv, "c"), compensation_rows(&csv, "i"));
     assert!(c.len() >= 10 && i.len() == c.len(), "{c:?} {i:?}");
     for row in &i {
         // reversed: recovered, compensated_ratio, delayed_ratio, compensated, delayed, feedthrough
@@ -880,13 +883,7 @@ fn controller_delay_writes_what_the_delay_costs_each_case() {
         csv.lines().next(),
         Some("case,label,metric,feedthrough,delayed,compensated,delayed_ratio,compensated_ratio,recovered")
     );
-    let columns = |case: &str| -> Vec<Vec<String>> {
-        csv.lines()
-            .filter(|l| l.starts_with(&format!("{case},")))
-            .map(|l| l.rsplit(',').take(6).map(String::from).collect())
-            .collect()
-    };
-    let (c, p) = (columns("c"), columns("d"));
+    let (c, p) = (compensation_rows(&csv, "c"), compensation_rows(&csv, "d"));
     assert!(c.len() >= 10, "{c:?}");
     for row in &c {
         // reversed: recovered, compensated_ratio, delayed_ratio, compensated, delayed, feedthrough

@@ -98,12 +98,7 @@ fn on_the_nanosecond_grid_the_fmus_step_on_libcosims_time_points() {
         .filter(|(x, y)| *x != y)
         .count();
     assert!(moved > 0, "the grid did not reach the FMUs");
-    assert!(exact
-        .column("time")
-        .unwrap()
-        .iter()
-        .enumerate()
-        .all(|(k, &t)| t == k as f64 * H));
+    assert!(on_exact_grid(&exact));
 }
 
 #[test]
@@ -149,15 +144,20 @@ fn the_study_steps_its_cases_on_the_grid_it_is_given() {
         ..cfg
     };
     let (exact, _) = master::study::run_case(&exact_cfg, case).unwrap();
-    assert!(exact
-        .column("time")
-        .unwrap()
-        .iter()
-        .enumerate()
-        .all(|(k, &t)| t == k as f64 * H));
+    assert!(on_exact_grid(&exact));
     assert_ne!(
         ns.column("plant.a[1]"),
         exact.column("plant.a[1]"),
         "the grid did not reach the FMUs"
     );
+}
+
+/// Whether a run's time column is t_k = k h exactly (the default grid).
+fn on_exact_grid(record: &master::cosim::Record) -> bool {
+    record
+        .column("time")
+        .unwrap()
+        .iter()
+        .enumerate()
+        .all(|(k, &t)| t == k as f64 * H)
 }

@@ -418,6 +418,9 @@ impl MrDamperController {
         f_d: f64,
         f_sa: f64,
     ) -> f64 {
+        if self.predictor.is_none() {
+            return u.f_meas; // nothing holds it: no observer step in doStep for nothing
+        }
         match self.config.prediction_force {
             PredictionForce::Measured => u.f_meas,
             PredictionForce::Identified => {
