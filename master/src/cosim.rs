@@ -562,6 +562,23 @@ impl Record {
     }
 }
 
+/// What a [`ClosedLoop::run`] recorded and, if it stopped early, why.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Outcome {
+    pub record: Record,
+    pub failure: Option<String>,
+}
+
+impl Outcome {
+    /// The record of a run that went to the end, the failure of one that did not.
+    pub fn complete(self) -> Result<Record, String> {
+        match self.failure {
+            None => Ok(self.record),
+            Some(e) => Err(e),
+        }
+    }
+}
+
 /// The recorded values at one communication point: the true plant values (whatever the
 /// controller measured) and the controller's, after both FMUs' inputs are set for the step.
 #[derive(Clone, Copy, Debug)]
@@ -610,8 +627,11 @@ impl ClosedLoop {
     }
 
     /// Run from t = 0 over the samples of `ag` (step h), recording `plant_rec` and `ctrl_rec`
-    /// (output names) at every `decimation`-th communication point. The FMUs are terminated and
-    /// freed however the run ends.
+    /// (output names) at every `decimation`-th communication point. A failure during the run
+    /// (any FMU status worse than warning) keeps the rows recorded up to it in the [`Outcome`]
+    /// ([`Outcome::complete`] turns it into an error); `Err` only for a failure before the first
+    /// step (a variable that does not exist, a failed initialization). The FMUs are terminated
+    /// and freed however the run ends.
     pub fn run<S: AsRef<str>>(
         &mut self,
         ag: &[f64],
@@ -619,25 +639,7 @@ impl ClosedLoop {
         plant_rec: &[S],
         ctrl_rec: &[S],
         decimation: usize,
-    ) -> Result<Record, String> {
-        let (rec, err) = self.run_keeping_partial(ag, h, plant_rec, ctrl_rec, decimation)?;
-        match err {
-            None => Ok(rec),
-            Some(e) => Err(e),
-        }
-    }
-
-    /// Like [`ClosedLoop::run`], but a failure during the run (any FMU status worse than warning)
-    /// returns the rows recorded up to it together with the error. `Err` only for a failure before
-    /// the first step (a variable that does not exist, a failed initialization).
-    pub fn run_keeping_partial<S: AsRef<str>>(
-        &mut self,
-        ag: &[f64],
-        h: f64,
-        plant_rec: &[S],
-        ctrl_rec: &[S],
-        decimation: usize,
-    ) -> Result<(Record, Option<String>), String> {
+    ) -> Result<Outcome, String> {
         let mut rec = Record::new(plant_rec, ctrl_rec);
         let err = self.run_each(
             ag.iter().copied(),
@@ -650,7 +652,10 @@ impl ClosedLoop {
                 Ok(())
             },
         )?;
-        Ok((rec, err))
+        Ok(Outcome {
+            record: rec,
+            failure: err,
+        })
     }
 
     /// The stepping loop of every run (SPEC section 4), from t = 0 with one communication point

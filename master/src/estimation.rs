@@ -84,7 +84,9 @@ pub fn run_estimation(s: &EstimationSetup, noise: f64, seed: u64) -> Result<Esti
     };
     let measured: Vec<&str> = to_ctrl.iter().map(|c| c.from.as_str()).collect();
     let ctrl_rec = ["x_hat[1]", "xd_hat[1]"];
-    let noise_free = load(None)?.run(s.ag, s.h, &measured, &ctrl_rec, 1)?;
+    let noise_free = load(None)?
+        .run(s.ag, s.h, &measured, &ctrl_rec, 1)?
+        .complete()?;
     let rec = if noise > 0.0 {
         let scale = measured
             .iter()
@@ -94,7 +96,9 @@ pub fn run_estimation(s: &EstimationSetup, noise: f64, seed: u64) -> Result<Esti
             scale,
             rng: ChaCha8Rng::seed_from_u64(seed),
         };
-        load(Some(Box::new(hook)))?.run(s.ag, s.h, &measured, &ctrl_rec, 1)?
+        load(Some(Box::new(hook)))?
+            .run(s.ag, s.h, &measured, &ctrl_rec, 1)?
+            .complete()?
     } else {
         noise_free
     };

@@ -2,7 +2,7 @@
 //! recorded variables, written as CSV (header row) and a JSON summary next to it.
 
 use crate::cosim::{
-    parse_connection, standard_connections, ClosedLoop, Connection, Fmu, TimeGrid, Value,
+    parse_connection, standard_connections, ClosedLoop, Connection, Fmu, Outcome, TimeGrid, Value,
 };
 use crate::motion::Motion;
 use crate::report;
@@ -99,7 +99,10 @@ pub fn run(opts: &RunOptions, m: &Motion, h: f64) -> Result<(), String> {
     lp.progress = Some(pb.clone());
     lp.time_grid = opts.time_grid;
     let t0 = std::time::Instant::now();
-    let (rec, err) = lp.run_keeping_partial(&m.ag, h, &pr, &cr, opts.decimation)?;
+    let Outcome {
+        record: rec,
+        failure: err,
+    } = lp.run(&m.ag, h, &pr, &cr, opts.decimation)?;
     pb.finish_and_clear();
     let elapsed = t0.elapsed().as_secs_f64();
     let out = &opts.out;

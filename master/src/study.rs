@@ -2,7 +2,7 @@
 //! parameters and connections, and the metrics of every case with their ratio to case (b).
 
 use crate::cases::{recorded, Case, CaseSetup};
-use crate::cosim::{standard_connections, ClosedLoop, Fmu, Record, TimeGrid, Value};
+use crate::cosim::{standard_connections, ClosedLoop, Fmu, Outcome, Record, TimeGrid, Value};
 use crate::metrics::Metrics;
 use crate::report;
 use crate::runner::available_threads;
@@ -165,7 +165,7 @@ pub fn run_setup_keeping_partial(
     lp.time_grid = cfg.time_grid;
     let (p, mut c) = recorded(cfg.stories);
     c.extend_from_slice(extra_ctrl);
-    let run = lp.run_keeping_partial(&cfg.ag, cfg.h, &p, &c, 1);
+    let run = lp.run(&cfg.ag, cfg.h, &p, &c, 1);
     let warnings = [format!("plant{name}"), format!("controller{name}")]
         .iter()
         .flat_map(|i| {
@@ -174,12 +174,12 @@ pub fn run_setup_keeping_partial(
                 .map(move |w| format!("{i}: {w}"))
         })
         .collect();
-    let (record, error) = run.map_err(|e| format!("case {name}: {e}"))?;
+    let Outcome { record, failure } = run.map_err(|e| format!("case {name}: {e}"))?;
     let metrics = Metrics::from_record(&record, cfg.stories);
     Ok(CaseOutcome {
         record,
         metrics,
-        error: error.map(|e| format!("case {name}: {e}")),
+        error: failure.map(|e| format!("case {name}: {e}")),
         warnings,
     })
 }

@@ -43,6 +43,7 @@ fn closed_loop(force_law: i32, voltage_law: i32, ag: &[f64]) -> Run {
     let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant).unwrap();
     let rec = lp
         .run(ag, 1e-3, &["x[1]", "f", "a[4]"], &["v", "f_d"], 1)
+        .and_then(|o| o.complete())
         .unwrap();
     Run {
         x1: rec.column("plant.x[1]").unwrap(),

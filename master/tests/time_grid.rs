@@ -32,7 +32,9 @@ fn closed_loop() -> ClosedLoop {
 fn run_on(grid: TimeGrid, ag: &[f64]) -> Record {
     let mut lp = closed_loop();
     lp.time_grid = grid;
-    lp.run(ag, H, &PLANT_REC, &CTRL_REC, 1).unwrap()
+    lp.run(ag, H, &PLANT_REC, &CTRL_REC, 1)
+        .and_then(|o| o.complete())
+        .unwrap()
 }
 
 /// libcosim's time point k as its time.hpp converts it: k * 1 ms in integer nanoseconds, then a

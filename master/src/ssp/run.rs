@@ -227,7 +227,7 @@ pub fn run_archive(
         let mut lp = ClosedLoop::new(plant, ctrl, &to_ctrl, &to_plant)
             .map_err(|e| format!("{what}: {e}"))?;
         lp.time_grid = grid;
-        lp.run(ag, h, &pr, &cr, 1)
+        lp.run(ag, h, &pr, &cr, 1)?.complete()
     })();
     let _ = std::fs::remove_dir_all(&dir);
     Ok(ArchiveRun {
