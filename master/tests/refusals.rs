@@ -16,6 +16,7 @@ const NO_FMUS: [&str; 4] = [
 
 /// (arguments, what the message must name), run with [`NO_FMUS`] and `--out`. In the other
 /// tables, "A && B": the message names both.
+#[rustfmt::skip]
 const REFUSED: &[(&[&str], &str)] = &[
     // nonsense values
     (&["run", "--step", "0"], "--step 0"),
@@ -81,134 +82,43 @@ const REFUSED: &[(&[&str], &str)] = &[
 /// The same for the commands without --plant/--controller (`plant`, `ssp run`) and for those
 /// whose defaults are the point (`ssp write`'s stop time): their FMU or archive does not exist
 /// either, or the refusal comes before it is read.
+#[rustfmt::skip]
 const REFUSED_OTHERS: &[(&[&str], &str)] = &[
-    (
-        &["plant", "--plant-parameter", "Fcc=1"],
-        "--plant-parameter Fcc=1: the plant FMU",
-    ),
-    (
-        &["plant", "--plant-parameter", "Fc=inf"],
-        "(for Fc) is not a finite number",
-    ),
-    (
-        &["tune", "--benchmark", "dyke1996", "--threads", "0"],
-        "'0' for '--threads && give at least 1",
-    ),
-    (
-        &["plant", "--plant", "/no/such.fmu", "--step", "0"],
-        "--step 0",
-    ),
-    (
-        &["plant", "--plant", "/no/such.fmu", "--voltage", "-1"],
-        "--voltage -1",
-    ),
-    (
-        &["plant", "--plant", "/no/such.fmu", "--voltage", "nan"],
-        "--voltage NaN",
-    ),
-    (
-        &["plant", "--plant", "/no/such.fmu", "--time-scale", "-0.2"],
-        "--time-scale -0.2",
-    ),
-    (
-        &["ssp", "run", "/no/such.ssp", "--cases", "k"],
-        "--cases k: not a study case",
-    ),
+    (&["plant", "--plant-parameter", "Fcc=1"], "--plant-parameter Fcc=1: the plant FMU"),
+    (&["plant", "--plant-parameter", "Fc=inf"], "(for Fc) is not a finite number"),
+    (&["tune", "--benchmark", "dyke1996", "--threads", "0"], "'0' for '--threads && give at least 1"),
+    (&["plant", "--plant", "/no/such.fmu", "--step", "0"], "--step 0"),
+    (&["plant", "--plant", "/no/such.fmu", "--voltage", "-1"], "--voltage -1"),
+    (&["plant", "--plant", "/no/such.fmu", "--voltage", "nan"], "--voltage NaN"),
+    (&["plant", "--plant", "/no/such.fmu", "--time-scale", "-0.2"], "--time-scale -0.2"),
+    (&["ssp", "run", "/no/such.ssp", "--cases", "k"], "--cases k: not a study case"),
     (&["ssp", "run", "/no/such.ssp", "--pga", "nan"], "--pga NaN"),
     // the archive's GroundMotion element carries the motion: scaling it is for --motion M
-    (
-        &["ssp", "run", "/no/such.ssp", "--pga", "3"],
-        "--pga is for --motion M",
-    ),
-    (
-        &["ssp", "run", "/no/such.ssp", "--time-scale", "0.5"],
-        "--time-scale is for --motion M",
-    ),
-    (
-        &[
-            "ssp",
-            "run",
-            "/no/such.ssp",
-            "--time-grid",
-            "nanoseconds",
-            "--step",
-            "1.0000000005e-3",
-        ],
-        "--step 0.0010000000005: the step 0.0010000000005 s is not a whole number of nanoseconds",
-    ),
+    (&["ssp", "run", "/no/such.ssp", "--pga", "3"], "--pga is for --motion M"),
+    (&["ssp", "run", "/no/such.ssp", "--time-scale", "0.5"], "--time-scale is for --motion M"),
+    (&["ssp", "run", "/no/such.ssp", "--time-grid", "nanoseconds", "--step", "1.0000000005e-3"], "--step 0.0010000000005: the step 0.0010000000005 s is not a whole number of nanoseconds"),
 ];
 
 /// The old spellings, hidden aliases for one release (docs/cli.md): each is still taken, and
 /// the refusal names the option by its new word.
+#[rustfmt::skip]
 const OLD_SPELLINGS: &[(&[&str], &str)] = &[
-    (
-        &["run", "--params", "/no/such.ssv", "--step", "0"],
-        "--step 0",
-    ),
-    (
-        &["study", "--ctrl", "voltageLaw=2"],
-        "--controller-parameter voltageLaw",
-    ),
-    (
-        &["study", "--param", "isolationLocked=true"],
-        "--plant-parameter isolationLocked",
-    ),
-    (
-        &["sweep", "--sweep-ctrl", "forceLaw=1,2"],
-        "--sweep-controller-parameter forceLaw",
-    ),
-    (
-        &["sweep", "--sweep-param", "damperModel=1,2"],
-        "--sweep-plant-parameter damperModel",
-    ),
+    (&["run", "--params", "/no/such.ssv", "--step", "0"], "--step 0"),
+    (&["study", "--ctrl", "voltageLaw=2"], "--controller-parameter voltageLaw"),
+    (&["study", "--param", "isolationLocked=true"], "--plant-parameter isolationLocked"),
+    (&["sweep", "--sweep-ctrl", "forceLaw=1,2"], "--sweep-controller-parameter forceLaw"),
+    (&["sweep", "--sweep-param", "damperModel=1,2"], "--sweep-plant-parameter damperModel"),
 ];
 
 /// The same for the old spellings of the commands without --plant/--controller.
+#[rustfmt::skip]
 const OLD_SPELLINGS_OTHERS: &[(&[&str], &str)] = &[
-    (
-        &[
-            "fit",
-            "--record",
-            "/no/such.csv",
-            "--x-unit",
-            "m",
-            "--xd-unit",
-            "m/s",
-            "--seed",
-            "2",
-            "--starts",
-            "0",
-        ],
-        "--starts",
-    ),
-    (
-        &["plant", "--fmu", "/no/such.fmu", "--step", "0"],
-        "--step 0",
-    ),
-    (
-        &["ssp", "run", "/no/such.ssp", "--case", "k"],
-        "--cases k: not a study case",
-    ),
-    (
-        &["ssp", "run", "/no/such.ssp", "--set", "a", "--ssd", "b"],
-        "--ssd",
-    ),
-    (
-        &["ground-motion", "--fmu", "/no/such.fmu", "--step", "0"],
-        "--step 0",
-    ),
-    (
-        &[
-            "evaluate",
-            "--records",
-            "el-centro-1940",
-            "--seed",
-            "1",
-            "--threads",
-            "0",
-        ],
-        "'0' for '--threads && give at least 1",
-    ),
+    (&["fit", "--record", "/no/such.csv", "--x-unit", "m", "--xd-unit", "m/s", "--seed", "2", "--starts", "0"], "--starts"),
+    (&["plant", "--fmu", "/no/such.fmu", "--step", "0"], "--step 0"),
+    (&["ssp", "run", "/no/such.ssp", "--case", "k"], "--cases k: not a study case"),
+    (&["ssp", "run", "/no/such.ssp", "--set", "a", "--ssd", "b"], "--ssd"),
+    (&["ground-motion", "--fmu", "/no/such.fmu", "--step", "0"], "--step 0"),
+    (&["evaluate", "--records", "el-centro-1940", "--seed", "1", "--threads", "0"], "'0' for '--threads && give at least 1"),
 ];
 
 /// Options of the built-in excitations and of CSV files beside a record, and motions too short
