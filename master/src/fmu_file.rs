@@ -140,6 +140,41 @@ pub fn is_delayed_controller(fmu: &Path) -> Result<bool, String> {
     Ok(z.index_for_name(DELAY_RESOURCE_ENTRY).is_some())
 }
 
+/// Which variant of a controller FMU runs: the words of `ssp write --controller-variant` and of
+/// the three runs of `study --controller-delay`.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, clap::ValueEnum)]
+pub enum ControllerVariant {
+    /// The FMU as given: direct feedthrough, outputs at t_k from the inputs at t_k (SPEC 4 order,
+    /// which Jacobi engines cannot follow)
+    Feedthrough,
+    /// Its `<stem>Delayed.fmu`: a one-sample computation delay, no feedthrough (the same
+    /// results in every engine)
+    #[default]
+    Delayed,
+    /// The delayed variant with delayCompensation = true (its one-step state prediction)
+    Compensated,
+}
+
+impl ControllerVariant {
+    /// The FMU of this variant of `controller` ([`delayed_controller`] for the delayed two).
+    pub fn fmu(self, controller: &Path) -> Result<PathBuf, String> {
+        match self {
+            ControllerVariant::Feedthrough => Ok(controller.to_path_buf()),
+            _ => delayed_controller(controller),
+        }
+    }
+
+    /// The controller parameters this variant binds.
+    pub fn parameters(self) -> Vec<(String, crate::cosim::Value)> {
+        match self {
+            ControllerVariant::Compensated => {
+                vec![("delayCompensation".into(), crate::cosim::Value::Boolean(true))]
+            }
+            _ => vec![],
+        }
+    }
+}
+
 /// The delayed variant of the controller FMU `controller`: itself if it is one, else
 /// `<stem>Delayed.fmu` beside it (the packer writes both, e.g. MRDamperControllerDelayed.fmu).
 pub fn delayed_controller(controller: &Path) -> Result<PathBuf, String> {
@@ -159,7 +194,7 @@ pub fn delayed_controller(controller: &Path) -> Result<PathBuf, String> {
             controller.display()
         )),
         Err(e) => Err(format!(
-            "{e} (the delayed variant of {}: the packer writes MRDamperControllerDelayed.fmu and MRDamperController10Delayed.fmu; for another controller give --computation-delay none)",
+            "{e} (the delayed variant of {}: the packer writes MRDamperControllerDelayed.fmu and MRDamperController10Delayed.fmu; for another controller give --controller-variant feedthrough)",
             controller.display()
         )),
     }

@@ -11,18 +11,26 @@ use std::path::{Path, PathBuf};
 /// (name, value) assignments in the order to apply.
 pub type Assignments = Vec<(String, Value)>;
 
-/// The parameters of the files in `files`, in order, as (plant list, controller list).
+/// The parameters of the files in `files`, in order, as (plant list, controller list). Without
+/// a controller (`cosim plant`) every name must be the plant's.
 pub fn route_parameter_files(
     files: &[PathBuf],
     plant_fmu: &Path,
-    controller_fmu: &Path,
+    controller_fmu: Option<&Path>,
 ) -> Result<(Assignments, Assignments), String> {
     let (mut plant, mut ctrl) = (vec![], vec![]);
     if files.is_empty() {
         return Ok((plant, ctrl));
     }
     let plant_names = parameter_names("plant", plant_fmu)?;
-    let ctrl_names = parameter_names("controller", controller_fmu)?;
+    let ctrl_names = match controller_fmu {
+        Some(fmu) => parameter_names("controller", fmu)?,
+        None => vec![],
+    };
+    let neither = match controller_fmu {
+        Some(_) => "neither the plant nor the controller FMU has it",
+        None => "the plant FMU has no parameter of that name (and no controller runs)",
+    };
     for file in files {
         for (name, value) in read_ssv_file(file)? {
             let in_plant = |n: &str| plant_names.iter().any(|p| p == n);
@@ -39,6 +47,12 @@ pub fn route_parameter_files(
                 }
                 plant.push((n.to_string(), value));
             } else if let Some(n) = name.strip_prefix(&format!("{CONTROLLER}.")) {
+                if controller_fmu.is_none() {
+                    return Err(format!(
+                        "{}: \"{name}\" is a controller parameter, and no controller runs here",
+                        file.display()
+                    ));
+                }
                 if !in_ctrl(n) {
                     return Err(unknown(n, "the controller FMU"));
                 }
@@ -47,8 +61,7 @@ pub fn route_parameter_files(
                 let (p, c) = (in_plant(&name), in_ctrl(&name));
                 if !p && !c {
                     return Err(format!(
-                        "{}: unknown parameter \"{name}\": neither the plant nor the controller \
-                         FMU has it",
+                        "{}: unknown parameter \"{name}\": {neither}",
                         file.display()
                     ));
                 }

@@ -55,7 +55,7 @@ fn every_case_has_the_benchmark_damper_and_its_own_laws() {
 
 /// The SSP archive's parameter set of a case, run by the SSP runner, gives the record of the
 /// benchmark's own run of that case, bit for bit (over the first 0.3 s of the motion), with the
-/// benchmark's feedthrough controller (`--feedthrough`; by default the archive holds its delayed
+/// benchmark's feedthrough controller (`--controller-variant feedthrough`; by default the archive holds its delayed
 /// variant, as the study's archive does).
 #[test]
 fn the_ssp_parameter_sets_run_as_the_benchmark() {
@@ -64,7 +64,7 @@ fn the_ssp_parameter_sets_run_as_the_benchmark() {
     for (out, feedthrough) in [(&ssp, true), (&delayed, false)] {
         let mut args = vec!["ssp", "write", "--benchmark", "dyke1996"];
         if feedthrough {
-            args.push("--feedthrough");
+            args.extend(["--controller-variant", "feedthrough"]);
         }
         let (code, _, err) = cosim(&[&args[..], &["--out", out.to_str().unwrap()]].concat());
         assert_eq!(code, 0, "{err}");

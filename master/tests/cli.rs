@@ -257,6 +257,24 @@ fn the_plant_alone_is_loaded_like_every_fmu() {
     let (code, _, err) = cosim(&args(line, &[out_s]));
     assert_eq!(code, 0, "{err}");
     assert!(column(&out, "x[1]").iter().all(|x| *x == 0.0));
+    // A parameter file reaches it too (every name the plant's); a controller's name is refused.
+    let write_set = |file: &str, name: &str| {
+        let locked = [(name.to_string(), master::cosim::Value::Boolean(true))];
+        let text = master::ssv::ssv_text("locked", "", &locked).unwrap();
+        let path = d.join(file);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    };
+    let (locked, ctrl) = (
+        write_set("locked.ssv", "plant.isolationLocked"),
+        write_set("ctrl.ssv", "ctrl.delayCompensation"),
+    );
+    let line = "plant --duration 0.5 --parameter-file {} --out {}";
+    let (code, _, err) = cosim(&args(line, &[&locked, out_s]));
+    assert_eq!(code, 0, "{err}");
+    assert!(column(&out, "x[1]").iter().all(|x| *x == 0.0));
+    let refused = ["ctrl.delayCompensation\" is a controller parameter, and no controller runs"];
+    fails(&args(line, &[&ctrl, out_s]), 1, &refused);
 }
 
 #[test]
@@ -477,18 +495,25 @@ fn controller_delay_writes_what_the_delay_costs_each_case() {
     fails(&both, 2, &["--controller-delay", "--feedback both"]);
 }
 
-/// `ssp write --delay-compensation` (issue 14): delayCompensation = true in the controller's
-/// component-level set of every case (the sets ecos and libcosim apply); absent without it.
+/// `ssp write --controller-variant compensated` (issue 14; the old spelling
+/// `--delay-compensation` too): delayCompensation = true in the controller's component-level set
+/// of every case (the sets ecos and libcosim apply); absent with the default (delayed).
 #[test]
 fn ssp_write_delay_compensation_binds_it_in_every_case() {
     let d = tmp("ssp-compensation");
     let bound = r#"<ssv:Parameter name="delayCompensation"><ssv:Boolean value="true"/>"#;
-    for compensated in [true, false] {
-        let out = d.join(format!("{compensated}.ssp"));
+    for (i, (variant, compensated)) in [
+        (&["--controller-variant", "compensated"][..], true),
+        (&["--delay-compensation"][..], true),
+        (&[][..], false),
+        (&["--controller-variant", "delayed"][..], false),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let out = d.join(format!("{i}.ssp"));
         let mut args = vec!["ssp", "write", "--out", out.to_str().unwrap()];
-        if compensated {
-            args.push("--delay-compensation");
-        }
+        args.extend_from_slice(variant);
         let (code, _, err) = cosim(&args);
         assert_eq!(code, 0, "{err}");
         let mut zip = zip::ZipArchive::new(std::fs::File::open(&out).unwrap()).unwrap();

@@ -398,7 +398,7 @@ fn an_unknown_name_in_a_parameter_file_is_named() {
         .unwrap(),
     );
     let (p, c) =
-        master::params::route_parameter_files(&[PathBuf::from(ok)], &plant, &ctrl).unwrap();
+        master::params::route_parameter_files(&[PathBuf::from(ok)], &plant, Some(&ctrl)).unwrap();
     let names = |l: &[(String, master::cosim::Value)]| -> Vec<String> {
         l.iter().map(|(n, _)| n.clone()).collect()
     };

@@ -68,6 +68,8 @@ const REFUSED: &[(&[&str], &str)] = &[
     (&["sweep", "--sweep-plant-parameter", "damperModel=1,2"], "--sweep-plant-parameter damperModel"),
     (&["ssp", "write", "--controller-parameter", "vConst=1"], "--controller-parameter vConst: the cases (c), (e)"),
     (&["ssp", "write", "--stop-time", "0"], "--stop-time 0"),
+    (&["ssp", "write", "--controller-variant", "direct"], "'direct' for '--controller-variant <VARIANT>' && feedthrough, delayed, compensated"),
+    (&["ssp", "write", "--feedthrough", "--controller-variant", "delayed"], "'--feedthrough' cannot be used with '--controller-variant <VARIANT>'"),
     (
         &["study", "--time-grid", "nanoseconds", "--step", "1.0000000005e-3"],
         "--time-grid nanoseconds --step 0.0010000000005: the step 0.0010000000005 s is not a whole number of nanoseconds",

@@ -131,7 +131,7 @@ def run_study(out: Path, *args: str, timeout: float = 600) -> subprocess.Complet
     """`cosim study --out OUT ARGS...` on the FMUs of FMU_DIR; fails the test on a non-zero exit."""
     require_fmus()
     cmd = cosim_command() + ["study", "--out", str(out), "--plant", str(PLANT_FMU),
-                             "--controller", str(CTRL_FMU), "--stories", str(N_STORIES), *args]
+                             "--controller", str(CTRL_FMU), *args]
     p = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=timeout)
     if p.returncode != 0:
         pytest.fail(f"`{' '.join(cmd)}` exited with {p.returncode}:\n{p.stdout[-3000:]}\n"

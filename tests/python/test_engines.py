@@ -19,7 +19,7 @@ back from the FMUs through each engine); ecos, libcosim and FMPy agree to 1e-9 o
 libcosim's grid (integer nanoseconds, 1 ms); case (c), whose voltage does not depend on the loop,
 equals the Rust master to 1e-12; case (d) differs from the Rust master by the one-step feedback
 delay of Jacobi stepping (measured below) with the feedthrough controller (`ssp write
---feedthrough`). With the archive's default controller, the delayed one without direct feedthrough
+--controller-variant feedthrough`). With the archive's default controller, the delayed one without direct feedthrough
 (issue 14 point 4), ecos, FMPy and the Rust master give bit-identical results, and so do libcosim
 and the Rust master on libcosim's grid (`cosim ssp run --time-grid nanoseconds`: t_k = k * 1e6 ns
 converted as n / 1e9, doStep t_(k+1) - t_k). On the Rust master's exact grid (t_k = k h, every
@@ -87,7 +87,7 @@ def work(tmp_path_factory):
     # measured.
     return write_archive(tmp_path_factory, "engines",
                          ("IsolatedStructure.fmu", "MRDamperController.fmu", "GroundMotion.fmu"),
-                         "--feedthrough", "--stop-time", str(DURATION))
+                         "--controller-variant", "feedthrough", "--stop-time", str(DURATION))
 
 
 @pytest.fixture(scope="module")

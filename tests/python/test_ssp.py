@@ -80,7 +80,7 @@ def work(tmp_path_factory):
     # (the default archive's delayed controller gives every master the same answer:
     # test_engines.py).
     return write_archive(tmp_path_factory, "ssp", ("IsolatedStructure.fmu", "MRDamperController.fmu"),
-                         "--feedthrough", "--stop-time", str(DURATION))
+                         "--controller-variant", "feedthrough", "--stop-time", str(DURATION))
 
 
 _rust: dict = {}

@@ -211,8 +211,9 @@ pub struct FmuArgs {
     /// Controller FMU
     #[arg(long, default_value = "target/fmu/MRDamperController.fmu")]
     pub controller: PathBuf,
-    /// Number of stories: read from the FMUs; if given, it must match them
-    #[arg(long)]
+    /// Number of stories: N is read from the FMUs; the old option is still taken (hidden, one
+    /// release) and must match them
+    #[arg(long, hide = true)]
     pub stories: Option<usize>,
     /// Controller parameter NAME=VALUE (repeatable), e.g. --controller-parameter rho=0.1
     #[arg(
@@ -332,7 +333,7 @@ impl FmuArgs {
 
     /// The `--parameter-file` files' (plant, controller) parameters.
     pub fn file_parameters(&self) -> Result<(Assignments, Assignments), String> {
-        crate::params::route_parameter_files(&self.params, &self.plant, &self.controller)
+        crate::params::route_parameter_files(&self.params, &self.plant, Some(&self.controller))
     }
 
     /// The `--parameter-file` files' controller parameters, the `--controller-parameter` assignments, then `feedback`

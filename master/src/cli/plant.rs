@@ -19,6 +19,10 @@ pub struct PlantArgs {
     /// Plant parameter NAME=VALUE (repeatable), e.g. --plant-parameter Fc=8
     #[arg(long = "plant-parameter", alias = "param", value_name = "NAME=VALUE")]
     pub param: Vec<String>,
+    /// Parameter set file (.ssv, e.g. bouc_wen.ssv from `cosim fit`), repeatable, applied before
+    /// --plant-parameter: every NAME (or plant.NAME) must be the plant's
+    #[arg(long = "parameter-file", alias = "params", value_name = "FILE")]
+    pub params: Vec<PathBuf>,
     /// Constant damper voltage [V]
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     pub voltage: f64,
@@ -35,12 +39,15 @@ pub fn plant(a: PlantArgs) -> Result<(), Failure> {
             a.voltage
         )));
     }
-    let parameters = parse_assignments(&a.param).map_err(usage)?;
+    let assigned = parse_assignments(&a.param).map_err(usage)?;
     // Names, types and ranges from the model description (a missing FMU is the run's failure).
     if a.fmu.is_file() {
-        crate::params::check_assignments("plant", "--plant-parameter", &a.fmu, &parameters)
+        crate::params::check_assignments("plant", "--plant-parameter", &a.fmu, &assigned)
             .map_err(usage)?;
     }
+    // Reading a file is a run's step (its errors exit with 1), as in the other commands.
+    let mut parameters = crate::params::route_parameter_files(&a.params, &a.fmu, None)?.0;
+    parameters.extend(assigned);
     let m = a.motion.load_checked(None)?;
     println!("{}", m.info.header());
     let run = crate::plant::PlantRun {

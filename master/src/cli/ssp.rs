@@ -4,6 +4,7 @@ use super::common::*;
 use super::{create_parent, repo, usage, Failure};
 use crate::cases::Case;
 use crate::cosim::Value;
+use crate::fmu_file::ControllerVariant;
 use clap::{Args, Subcommand};
 use std::path::{Path, PathBuf};
 
@@ -32,15 +33,22 @@ pub struct SspWriteArgs {
     /// built-in excitation's: 60 s on its own time axis); a benchmark's: its motion's]
     #[arg(long)]
     pub stop_time: Option<f64>,
-    /// Pack the controller FMU as given, with direct feedthrough (SPEC 4 order, which Jacobi
-    /// engines cannot follow); by default the archive holds its delayed variant
-    /// (<stem>Delayed.fmu beside it: no feedthrough, the same results in every engine), a
-    /// benchmark's archive too (MRDamperController_dyke_1996Delayed.fmu)
-    #[arg(long)]
+    /// The controller variant packed: delayed (<stem>Delayed.fmu beside it: a one-sample
+    /// computation delay, no feedthrough, the same results in every engine; a benchmark's too,
+    /// MRDamperController_dyke_1996Delayed.fmu), compensated (the delayed one with
+    /// delayCompensation = true in every case) or feedthrough (the FMU as given, SPEC 4 order,
+    /// which Jacobi engines cannot follow) [default: delayed]
+    #[arg(long, value_enum, value_name = "VARIANT")]
+    pub controller_variant: Option<ControllerVariant>,
+    /// Old spelling of --controller-variant feedthrough (hidden, one release)
+    #[arg(long, hide = true, conflicts_with = "controller_variant")]
     pub feedthrough: bool,
-    /// Bind delayCompensation = true in every case (the delayed controller's one-step state
-    /// prediction)
-    #[arg(long, conflicts_with = "feedthrough")]
+    /// Old spelling of --controller-variant compensated (hidden, one release)
+    #[arg(
+        long,
+        hide = true,
+        conflicts_with_all = ["controller_variant", "feedthrough"]
+    )]
     pub delay_compensation: bool,
     /// Output file
     #[arg(long, default_value = "target/ssp/IsolatedBuilding.ssp")]
@@ -75,14 +83,14 @@ pub fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
         positive("--stop-time", t).map_err(usage)?;
     }
     a.fmus.check(false).map_err(usage)?;
-    // Issue 14: the delayed controller, so that every engine gives the same answer.
-    let controller = |fmu: &Path| -> Result<PathBuf, Failure> {
-        if a.feedthrough {
-            Ok(fmu.to_path_buf())
-        } else {
-            crate::fmu_file::delayed_controller(fmu).map_err(usage)
-        }
+    // Issue 14: the delayed controller by default, so that every engine gives the same answer.
+    let variant = match (a.controller_variant, a.feedthrough, a.delay_compensation) {
+        (Some(v), ..) => v,
+        (None, true, _) => ControllerVariant::Feedthrough,
+        (None, _, true) => ControllerVariant::Compensated,
+        (None, false, false) => ControllerVariant::Delayed,
     };
+    let controller = |fmu: &Path| -> Result<PathBuf, Failure> { variant.fmu(fmu).map_err(usage) };
     let mut opts = match &a.benchmark {
         None => {
             let plant_parameters = a.fmus.check_owned(&crate::cases::ALL_CASES)?;
@@ -122,10 +130,7 @@ pub fn ssp_write(a: SspWriteArgs) -> Result<(), Failure> {
             }
         }
     };
-    if a.delay_compensation {
-        let on = ("delayCompensation".to_string(), Value::Boolean(true));
-        opts.controller_parameters.push(on);
-    }
+    opts.controller_parameters.extend(variant.parameters());
     crate::ssp::write_ssp(&a.out, &opts)?;
     println!("wrote {}", a.out.display());
     Ok(())

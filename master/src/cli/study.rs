@@ -29,8 +29,9 @@ pub struct StudyArgs {
     /// Keep every n-th communication point in the trajectory CSVs
     #[arg(long, default_value_t = 1)]
     pub decimation: usize,
-    /// Run the cases again with the controller's delayed variant (<stem>Delayed.fmu beside it:
-    /// a one-sample computation delay, no feedthrough) into OUT/delayed, and with it compensated
+    /// Run the cases with each controller variant (the words of `ssp write --controller-variant`):
+    /// feedthrough (the FMU as given) into OUT, delayed (<stem>Delayed.fmu beside it: a
+    /// one-sample computation delay, no feedthrough) into OUT/delayed, compensated
     /// (delayCompensation = true) into OUT/compensated; write what the delay costs each case
     /// (OUT/delay_comparison.csv) and what the compensation recovers (OUT/delay_compensation.csv)
     #[arg(long, conflicts_with = "benchmark")]
