@@ -63,14 +63,7 @@ fn main() -> Result<(), String> {
                     &out,
                     &format!("Kalman estimate of the isolation layer, 1 % sensor noise ({what})"),
                     "band-limited random 0-20 Hz, 0.5 m/s² RMS, seed 1",
-                    &master::plots::EstimateTraces {
-                        t: &run.t,
-                        x1: &run.x1,
-                        x1_hat: &run.x1_hat,
-                        xd1: &run.xd1,
-                        xd1_hat: &run.xd1_hat,
-                        errors: (ex, exd),
-                    },
+                    &run.traces((ex, exd)),
                     (4.0, 6.0),
                 )?;
                 println!("{}", out.display());

@@ -37,6 +37,19 @@ impl EstimationRun {
         };
         (rel(&self.x1, &self.x1_hat), rel(&self.xd1, &self.xd1_hat))
     }
+
+    /// The series as the estimation figure takes them, captioned with `errors`
+    /// ([`EstimationRun::relative_errors`]).
+    pub fn traces(&self, errors: (f64, f64)) -> crate::plots::EstimateTraces<'_> {
+        crate::plots::EstimateTraces {
+            t: &self.t,
+            x1: &self.x1,
+            x1_hat: &self.x1_hat,
+            xd1: &self.xd1,
+            xd1_hat: &self.xd1_hat,
+            errors,
+        }
+    }
 }
 
 /// Gaussian noise of standard deviation `level * scale[j]` on measurement j (seeded).

@@ -168,7 +168,10 @@ impl ControllerVariant {
     pub fn parameters(self) -> Vec<(String, crate::cosim::Value)> {
         match self {
             ControllerVariant::Compensated => {
-                vec![("delayCompensation".into(), crate::cosim::Value::Boolean(true))]
+                vec![(
+                    "delayCompensation".into(),
+                    crate::cosim::Value::Boolean(true),
+                )]
             }
             _ => vec![],
         }
