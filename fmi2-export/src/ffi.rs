@@ -475,6 +475,61 @@ fn state_given_for_its_address<M: Model>(
     given
 }
 
+/// `state` as one of this library's live states; else logged (`function` named) and `None`.
+unsafe fn given_snapshot<'a, M: Model>(
+    inst: &Instance<M>,
+    function: &str,
+    state: fmi2FMUstate,
+) -> Option<&'a mut Snapshot> {
+    let snap = snapshot_ref(state);
+    if snap.is_none() {
+        inst.log.error(&format!(
+            "{function}: FMUstate is NULL or not a state made by this FMU"
+        ));
+    }
+    snap
+}
+
+/// Whether the `fmi2FMUstate*` a state is to be written to is refused (null, or a state
+/// itself); logged.
+fn state_destination_refused<M: Model>(
+    inst: &Instance<M>,
+    function: &str,
+    state: *mut fmi2FMUstate,
+) -> bool {
+    if state.is_null() {
+        inst.log
+            .error(&format!("{function}: FMUstate is a null pointer"));
+        return true;
+    }
+    state_given_for_its_address(inst, function, state)
+}
+
+/// Write `snap` to `*state`: a new state where `*state` is NULL, else over the live state there.
+///
+/// # Safety
+/// `state` is a valid, non-null `fmi2FMUstate*`.
+unsafe fn store_snapshot<M: Model>(
+    inst: &Instance<M>,
+    function: &str,
+    state: *mut fmi2FMUstate,
+    snap: Snapshot,
+) -> fmi2Status {
+    if (*state).is_null() {
+        let new = Box::into_raw(Box::new(snap));
+        state::register(new);
+        *state = new as fmi2FMUstate;
+    } else if let Some(existing) = snapshot_ref(*state) {
+        *existing = snap;
+    } else {
+        inst.log.error(&format!(
+            "{function}: *FMUstate is neither NULL nor a state made by this FMU"
+        ));
+        return fmi2Error;
+    }
+    fmi2OK
+}
+
 /// # Safety
 /// FMI 2.0 contract.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
@@ -482,27 +537,10 @@ pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate
         if let Err(s) = inst.check_state("fmi2GetFMUstate", allowed::ANY) {
             return s;
         }
-        if state.is_null() {
-            inst.log
-                .error("fmi2GetFMUstate: FMUstate is a null pointer");
+        if state_destination_refused(inst, "fmi2GetFMUstate", state) {
             return fmi2Error;
         }
-        if state_given_for_its_address(inst, "fmi2GetFMUstate", state) {
-            return fmi2Error;
-        }
-        let snap = inst.snapshot();
-        if (*state).is_null() {
-            let new = Box::into_raw(Box::new(snap));
-            state::register(new);
-            *state = new as fmi2FMUstate;
-        } else if let Some(existing) = snapshot_ref(*state) {
-            *existing = snap;
-        } else {
-            inst.log
-                .error("fmi2GetFMUstate: *FMUstate is neither NULL nor a state made by this FMU");
-            return fmi2Error;
-        }
-        fmi2OK
+        store_snapshot(inst, "fmi2GetFMUstate", state, inst.snapshot())
     })
 }
 
@@ -513,13 +551,9 @@ pub unsafe fn set_fmu_state<M: Model>(c: fmi2Component, state: fmi2FMUstate) -> 
         if let Err(s) = inst.check_state("fmi2SetFMUstate", allowed::ANY) {
             return s;
         }
-        match snapshot_ref(state) {
+        match given_snapshot(inst, "fmi2SetFMUstate", state) {
             Some(snap) => inst.restore("fmi2SetFMUstate", snap),
-            None => {
-                inst.log
-                    .error("fmi2SetFMUstate: FMUstate is NULL or not a state made by this FMU");
-                fmi2Error
-            }
+            None => fmi2Error,
         }
     })
 }
@@ -562,10 +596,7 @@ pub unsafe fn serialized_fmu_state_size<M: Model>(
     size: *mut usize,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SerializedFMUstateSize", |inst| {
-        let Some(snap) = snapshot_ref(state) else {
-            inst.log.error(
-                "fmi2SerializedFMUstateSize: FMUstate is NULL or not a state made by this FMU",
-            );
+        let Some(snap) = given_snapshot(inst, "fmi2SerializedFMUstateSize", state) else {
             return fmi2Error;
         };
         if size.is_null() {
@@ -587,9 +618,7 @@ pub unsafe fn serialize_fmu_state<M: Model>(
     size: usize,
 ) -> fmi2Status {
     with_instance::<M>(c, "fmi2SerializeFMUstate", |inst| {
-        let Some(snap) = snapshot_ref(state) else {
-            inst.log
-                .error("fmi2SerializeFMUstate: FMUstate is NULL or not a state made by this FMU");
+        let Some(snap) = given_snapshot(inst, "fmi2SerializeFMUstate", state) else {
             return fmi2Error;
         };
         let bytes = snap.serialize(inst.info.model_identifier, &inst.guid);
@@ -628,12 +657,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             data as *const u8,
             size,
         ));
-        if state.is_null() {
-            inst.log
-                .error("fmi2DeSerializeFMUstate: FMUstate is a null pointer");
-            return fmi2Error;
-        }
-        if state_given_for_its_address(inst, "fmi2DeSerializeFMUstate", state) {
+        if state_destination_refused(inst, "fmi2DeSerializeFMUstate", state) {
             return fmi2Error;
         }
         let snap = match Snapshot::deserialize(bytes, inst.info.model_identifier, &inst.guid) {
@@ -652,19 +676,7 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
             inst.log.error(&format!("fmi2DeSerializeFMUstate: {e}"));
             return fmi2Error;
         }
-        if (*state).is_null() {
-            let new = Box::into_raw(Box::new(snap));
-            state::register(new);
-            *state = new as fmi2FMUstate;
-        } else if let Some(existing) = snapshot_ref(*state) {
-            *existing = snap;
-        } else {
-            inst.log.error(
-                "fmi2DeSerializeFMUstate: *FMUstate is neither NULL nor a state made by this FMU",
-            );
-            return fmi2Error;
-        }
-        fmi2OK
+        store_snapshot(inst, "fmi2DeSerializeFMUstate", state, snap)
     })
 }
 
@@ -751,56 +763,41 @@ unsafe fn status_common<M: Model, T>(
     })
 }
 
-/// # Safety
-/// FMI 2.0 contract.
-pub unsafe fn get_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Status,
-) -> fmi2Status {
-    status_common::<M, _>(c, "fmi2GetStatus", kind, value, |_, _| None)
+/// fmi2Get*Status for one type: `answer` gives the value of a status kind, `None` for one this
+/// FMU does not provide.
+macro_rules! status_getter {
+    ($fname:ident, $cname:literal, $ty:ty, $answer:expr) => {
+        /// # Safety
+        /// FMI 2.0 contract.
+        pub unsafe fn $fname<M: Model>(
+            c: fmi2Component,
+            kind: fmi2StatusKind,
+            value: *mut $ty,
+        ) -> fmi2Status {
+            status_common::<M, _>(c, $cname, kind, value, $answer)
+        }
+    };
 }
 
-/// # Safety
-/// FMI 2.0 contract.
-pub unsafe fn get_real_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Real,
-) -> fmi2Status {
-    status_common::<M, _>(c, "fmi2GetRealStatus", kind, value, |inst, k| {
-        (k == fmi2LastSuccessfulTime).then_some(inst.time)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-pub unsafe fn get_integer_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Integer,
-) -> fmi2Status {
-    status_common::<M, _>(c, "fmi2GetIntegerStatus", kind, value, |_, _| None)
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-pub unsafe fn get_boolean_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2Boolean,
-) -> fmi2Status {
-    status_common::<M, _>(c, "fmi2GetBooleanStatus", kind, value, |_, k| {
-        (k == fmi2Terminated).then_some(fmi2False)
-    })
-}
-
-/// # Safety
-/// FMI 2.0 contract.
-pub unsafe fn get_string_status<M: Model>(
-    c: fmi2Component,
-    kind: fmi2StatusKind,
-    value: *mut fmi2String,
-) -> fmi2Status {
-    status_common::<M, _>(c, "fmi2GetStringStatus", kind, value, |_, _| None)
-}
+status_getter!(get_status, "fmi2GetStatus", fmi2Status, |_, _| None);
+status_getter!(get_real_status, "fmi2GetRealStatus", fmi2Real, |inst, k| (k
+    == fmi2LastSuccessfulTime)
+    .then_some(inst.time));
+status_getter!(
+    get_integer_status,
+    "fmi2GetIntegerStatus",
+    fmi2Integer,
+    |_, _| None
+);
+status_getter!(
+    get_boolean_status,
+    "fmi2GetBooleanStatus",
+    fmi2Boolean,
+    |_, k| (k == fmi2Terminated).then_some(fmi2False)
+);
+status_getter!(
+    get_string_status,
+    "fmi2GetStringStatus",
+    fmi2String,
+    |_, _| None
+);
