@@ -4,6 +4,41 @@
 /// Export the 34 FMI 2.0 Co-Simulation entry points for `$model` from the invoking cdylib.
 #[macro_export]
 macro_rules! export_fmi2_cs {
+    // Internal: the families of entry points sharing one signature, as (C name => function of
+    // crate::ffi); expanded inside `fmi2_entry_points` below, where `f` and `M` are in scope.
+    (@component_only $($c_name:ident => $function:ident,)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $c_name(c: fmi2Component) -> fmi2Status {
+                f::$function::<M>(c)
+            }
+        )*
+    };
+    (@values $($c_name:ident => $function:ident($value:ty),)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $c_name(
+                c: fmi2Component,
+                vr: *const fmi2ValueReference,
+                nvr: usize,
+                value: $value,
+            ) -> fmi2Status {
+                f::$function::<M>(c, vr, nvr, value)
+            }
+        )*
+    };
+    (@statuses $($c_name:ident => $function:ident($value:ty),)*) => {
+        $(
+            #[no_mangle]
+            pub unsafe extern "C" fn $c_name(
+                c: fmi2Component,
+                s: fmi2StatusKind,
+                value: $value,
+            ) -> fmi2Status {
+                f::$function::<M>(c, s, value)
+            }
+        )*
+    };
     ($model:ty) => {
         mod fmi2_entry_points {
             #![allow(non_snake_case, clippy::missing_safety_doc)]
@@ -71,94 +106,23 @@ macro_rules! export_fmi2_cs {
                     stopTime,
                 )
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                f::enter_initialization_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                f::exit_initialization_mode::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                f::terminate::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                f::reset::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                f::get_real::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                f::get_integer::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                f::get_boolean::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                f::get_string::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetReal(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Real,
-            ) -> fmi2Status {
-                f::set_real::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetInteger(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Integer,
-            ) -> fmi2Status {
-                f::set_integer::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetBoolean(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2Boolean,
-            ) -> fmi2Status {
-                f::set_boolean::<M>(c, vr, nvr, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetString(
-                c: fmi2Component,
-                vr: *const fmi2ValueReference,
-                nvr: usize,
-                value: *const fmi2String,
-            ) -> fmi2Status {
-                f::set_string::<M>(c, vr, nvr, value)
-            }
+            $crate::export_fmi2_cs!(@component_only
+                fmi2EnterInitializationMode => enter_initialization_mode,
+                fmi2ExitInitializationMode => exit_initialization_mode,
+                fmi2Terminate => terminate,
+                fmi2Reset => reset,
+                fmi2CancelStep => cancel_step,
+            );
+            $crate::export_fmi2_cs!(@values
+                fmi2GetReal => get_real(*mut fmi2Real),
+                fmi2GetInteger => get_integer(*mut fmi2Integer),
+                fmi2GetBoolean => get_boolean(*mut fmi2Boolean),
+                fmi2GetString => get_string(*mut fmi2String),
+                fmi2SetReal => set_real(*const fmi2Real),
+                fmi2SetInteger => set_integer(*const fmi2Integer),
+                fmi2SetBoolean => set_boolean(*const fmi2Boolean),
+                fmi2SetString => set_string(*const fmi2String),
+            );
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetFMUstate(
                 c: fmi2Component,
@@ -252,50 +216,13 @@ macro_rules! export_fmi2_cs {
                     noSetFMUStatePriorToCurrentPoint,
                 )
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                f::cancel_step::<M>(c)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Status,
-            ) -> fmi2Status {
-                f::get_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Real,
-            ) -> fmi2Status {
-                f::get_real_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetIntegerStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Integer,
-            ) -> fmi2Status {
-                f::get_integer_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetBooleanStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2Boolean,
-            ) -> fmi2Status {
-                f::get_boolean_status::<M>(c, s, value)
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetStringStatus(
-                c: fmi2Component,
-                s: fmi2StatusKind,
-                value: *mut fmi2String,
-            ) -> fmi2Status {
-                f::get_string_status::<M>(c, s, value)
-            }
+            $crate::export_fmi2_cs!(@statuses
+                fmi2GetStatus => get_status(*mut fmi2Status),
+                fmi2GetRealStatus => get_real_status(*mut fmi2Real),
+                fmi2GetIntegerStatus => get_integer_status(*mut fmi2Integer),
+                fmi2GetBooleanStatus => get_boolean_status(*mut fmi2Boolean),
+                fmi2GetStringStatus => get_string_status(*mut fmi2String),
+            );
         }
         pub use fmi2_entry_points::*;
     };
