@@ -4,6 +4,11 @@
 use super::*;
 
 impl Seq<'_> {
+    /// Check call `what` on instance `i`, given a null pointer: refused with fmi2Error.
+    fn check_null_refused(&mut self, i: usize, what: &str, got: fmi2Status) {
+        self.check(Some(i), what, "null_pointer", Expect::Error, got);
+    }
+
     pub(crate) fn get_state(&mut self, i: usize) {
         let c = self.insts[i].c;
         let api = &self.fmus[self.f].api;
@@ -12,13 +17,7 @@ impl Seq<'_> {
         if r < 0.1 {
             // SAFETY: null FMUstate* (refused).
             let got = unsafe { (api.get_fmu_state)(c, null_mut()) };
-            self.check(
-                Some(i),
-                "fmi2GetFMUstate(NULL)",
-                "null_pointer",
-                Expect::Error,
-                got,
-            );
+            self.check_null_refused(i, "fmi2GetFMUstate(NULL)", got);
         } else if r < 0.35 && !self.states.is_empty() {
             let k = self.rng.gen_range(0..self.states.len());
             let mut s = self.states[k].0;
@@ -51,13 +50,7 @@ impl Seq<'_> {
         if self.states.is_empty() || self.rng.gen_bool(0.1) {
             // SAFETY: null state (refused).
             let got = unsafe { (api.set_fmu_state)(c, null_mut()) };
-            self.check(
-                Some(i),
-                "fmi2SetFMUstate(NULL)",
-                "null_pointer",
-                Expect::Error,
-                got,
-            );
+            self.check_null_refused(i, "fmi2SetFMUstate(NULL)", got);
             return;
         }
         let (s, saved) = *self.states.choose(&mut self.rng).unwrap();
@@ -114,26 +107,14 @@ impl Seq<'_> {
             let mut size = 0usize;
             // SAFETY: null state (refused).
             let got = unsafe { (api.serialized_fmu_state_size)(c, null_mut(), &mut size) };
-            self.check(
-                Some(i),
-                "fmi2SerializedFMUstateSize(NULL)",
-                "null_pointer",
-                Expect::Error,
-                got,
-            );
+            self.check_null_refused(i, "fmi2SerializedFMUstateSize(NULL)", got);
             return;
         }
         let (s, saved) = *self.states.choose(&mut self.rng).unwrap();
         if self.rng.gen_bool(0.1) {
             // SAFETY: null size pointer (refused).
             let got = unsafe { (api.serialized_fmu_state_size)(c, s, null_mut()) };
-            self.check(
-                Some(i),
-                "fmi2SerializedFMUstateSize(size=NULL)",
-                "null_pointer",
-                Expect::Error,
-                got,
-            );
+            self.check_null_refused(i, "fmi2SerializedFMUstateSize(size=NULL)", got);
             return;
         }
         let mut size = 0usize;
