@@ -1,59 +1,74 @@
 //! The short fixed-seed campaign of `scripts/fuzz.sh`, without valgrind, so that
 //! `cargo test --workspace` runs it against the packed FMUs.
 
-use fuzz_fmi::{campaign, default_fmu_dir, open_fmus, Config, DEFAULT_FMUS};
+use fuzz_fmi::{campaign, default_fmu_dir, open_fmus, Config, Report, DEFAULT_FMUS};
+use std::collections::BTreeMap;
+
+/// The campaign of `sequences` sequences (up to 60 calls each) on the packed default FMUs.
+fn run(seed: u64, sequences: u64, extreme: bool) -> Report {
+    let fmus = open_fmus(&default_fmu_dir(), DEFAULT_FMUS).unwrap_or_else(|e| panic!("{e}"));
+    let cfg = Config {
+        seed,
+        first: 0,
+        sequences,
+        calls: 60,
+        extreme,
+    };
+    campaign(&fmus, &cfg)
+}
+
+/// Asserts that each of `names` (of `kind`: a state, a fault class) was counted at least once.
+#[track_caller]
+fn assert_each_counted(counts: &BTreeMap<String, u64>, names: &[&str], kind: &str) {
+    for name in names {
+        assert!(
+            counts.get(*name).copied().unwrap_or(0) > 0,
+            "{kind} {name} never reached"
+        );
+    }
+}
 
 #[test]
 fn short_fixed_seed_campaign_finds_nothing() {
-    let fmus = open_fmus(&default_fmu_dir(), DEFAULT_FMUS).unwrap_or_else(|e| panic!("{e}"));
-    let cfg = Config {
-        seed: 1,
-        first: 0,
-        sequences: 300,
-        calls: 60,
-        extreme: false,
-    };
-    let report = campaign(&fmus, &cfg);
+    let report = run(1, 300, false);
     println!("{}", report.summary());
     assert!(report.ok(), "{}", report.summary());
     // Every state and every fault class is exercised.
-    for st in [
-        "Instantiated",
-        "InitializationMode",
-        "StepComplete",
-        "StepFailed",
-        "Terminated",
-    ] {
-        assert!(
-            report.states.get(st).copied().unwrap_or(0) > 0,
-            "state {st} never reached"
-        );
-    }
-    for class in [
-        "legal",
-        "wrong_state",
-        "null_pointer",
-        "unknown_vr",
-        "wrong_type_vr",
-        "non_finite_value",
-        "out_of_range_value",
-        "not_settable",
-        "bad_step_size",
-        "bad_communication_point",
-        "past_stop_time",
-        "bad_setup_args",
-        "corrupt_serialized_state",
-        "unsupported_function",
-        "unavailable_status_kind",
-        "bad_log_category",
-        "bad_instantiate",
-        "null_component",
-    ] {
-        assert!(
-            report.classes.get(class).copied().unwrap_or(0) > 0,
-            "fault class {class} never tried"
-        );
-    }
+    assert_each_counted(
+        &report.states,
+        &[
+            "Instantiated",
+            "InitializationMode",
+            "StepComplete",
+            "StepFailed",
+            "Terminated",
+        ],
+        "state",
+    );
+    assert_each_counted(
+        &report.classes,
+        &[
+            "legal",
+            "wrong_state",
+            "null_pointer",
+            "unknown_vr",
+            "wrong_type_vr",
+            "non_finite_value",
+            "out_of_range_value",
+            "not_settable",
+            "bad_step_size",
+            "bad_communication_point",
+            "past_stop_time",
+            "bad_setup_args",
+            "corrupt_serialized_state",
+            "unsupported_function",
+            "unavailable_status_kind",
+            "bad_log_category",
+            "bad_instantiate",
+            "null_component",
+        ],
+        "fault class",
+    );
 }
 
 /// Extreme finite step sizes (up to f64::MAX) and controller inputs (+-1e300, +-f64::MAX): the
@@ -67,20 +82,11 @@ fn short_fixed_seed_campaign_finds_nothing() {
 /// another: `fuzz-fmi --extreme --seed S --sequences 800` counts the classes.
 #[test]
 fn extreme_steps_and_inputs_are_handled() {
-    let fmus = open_fmus(&default_fmu_dir(), DEFAULT_FMUS).unwrap_or_else(|e| panic!("{e}"));
-    let cfg = Config {
-        seed: 7,
-        first: 0,
-        sequences: 800,
-        calls: 60,
-        extreme: true,
-    };
-    let report = campaign(&fmus, &cfg);
-    for class in ["huge_step", "time_overflow"] {
-        assert!(
-            report.classes.get(class).copied().unwrap_or(0) > 0,
-            "fault class {class} never tried"
-        );
-    }
+    let report = run(7, 800, true);
+    assert_each_counted(
+        &report.classes,
+        &["huge_step", "time_overflow"],
+        "fault class",
+    );
     assert!(report.ok(), "{}", report.summary());
 }
