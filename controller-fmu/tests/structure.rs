@@ -4,17 +4,17 @@
 //! structure file it cannot describe gives a null instance and an error naming the entry, never a
 //! panic.
 
-use fmi2_export::testing::{last_error, TestInstance};
+use fmi2_export::testing::{last_error, resources_dir, TestInstance};
 use fmi2_export::types::*;
 use mr_damper_controller::*;
 
 type Ctrl = TestInstance<MrDamperControllerFmu>;
 
 fn resources(name: &str, toml: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("ctrl-structure-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join(STRUCTURE_RESOURCE), toml).unwrap();
-    dir
+    resources_dir(
+        &format!("ctrl-structure-{name}"),
+        &[(STRUCTURE_RESOURCE, toml)],
+    )
 }
 
 fn repo_structure(name: &str) -> String {

@@ -10,7 +10,7 @@ use crate::{content_guid, ffi, Causality, Model, ModelInfo};
 use std::collections::{BTreeMap, BTreeSet};
 use std::ffi::CString;
 use std::marker::PhantomData;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::sync::{Mutex, Once};
 
 /// The official FMI 2.0 types (bindgen output of the standard's headers).
@@ -447,6 +447,17 @@ pub fn declared_output_dependencies(xml: &str) -> BTreeMap<u32, BTreeSet<u32>> {
         declared.insert(index - 1, inputs);
     }
     declared
+}
+
+/// A resources folder of its own in the temporary directory (`name` and the process id, so that
+/// test binaries running at once keep apart), holding each (file name, contents) of `files`.
+pub fn resources_dir(name: &str, files: &[(&str, &str)]) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (file, contents) in files {
+        std::fs::write(dir.join(file), contents).unwrap();
+    }
+    dir
 }
 
 /// The settings of the named Integer (every value from min to max) and Boolean (false, true)

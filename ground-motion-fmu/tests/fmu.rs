@@ -2,7 +2,7 @@
 //! says, the built-in excitation's RMS, refusals that name the parameter, the FMU state, no
 //! allocation in doStep.
 
-use fmi2_export::testing::TestInstance;
+use fmi2_export::testing::{resources_dir, TestInstance};
 use fmi2_export::types::*;
 use ground_motion::*;
 
@@ -13,10 +13,7 @@ type Fmu = TestInstance<GroundMotionFmu>;
 
 /// A resources folder holding `csv` as ground_motion.csv.
 fn resources(name: &str, csv: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("ground-motion-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join(RECORD_RESOURCE), csv).unwrap();
-    dir
+    resources_dir(&format!("ground-motion-{name}"), &[(RECORD_RESOURCE, csv)])
 }
 
 fn with_record(name: &str, csv: &str) -> Fmu {

@@ -3,6 +3,7 @@
 
 mod common;
 use common::*;
+use fmi2_export::testing::resources_dir;
 use fmi2_export::types::*;
 use isolated_structure::*;
 use semiactive::structure::StructureFile;
@@ -53,21 +54,16 @@ fn bad_parameters_are_refused_naming_the_parameter_and_its_range() {
 
 #[test]
 fn structures_with_n_out_of_range_are_refused_at_instantiation() {
-    let dir = std::env::temp_dir().join(format!("plant-bad-structure-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     for (n, needle) in [(0, "N (number of stories)"), (51, "[1, 50]")] {
         let arr = vec!["1.0"; n].join(", ");
-        std::fs::write(
-            dir.join(STRUCTURE_RESOURCE),
-            format!("name = \"bad\"\nm = [{arr}]\nk = [{arr}]\nc = [{arr}]\n"),
-        )
-        .unwrap();
+        let toml = format!("name = \"bad\"\nm = [{arr}]\nk = [{arr}]\nc = [{arr}]\n");
+        let dir = resources_dir("plant-bad-structure", &[(STRUCTURE_RESOURCE, &toml)]);
         let name = format!("bad-n-{n}");
         assert!(Plant::try_instantiate(&name, Some(&dir), "{x}").is_none());
         let e = fmi2_export::testing::last_error(&name).unwrap();
         assert!(e.contains(needle), "{e}");
+        std::fs::remove_dir_all(&dir).ok();
     }
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -104,25 +100,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
     assert!(same_bits(&first, &third));
 
     // Another structure's state is refused.
-    let ten = StructureFile::parse(
-        &std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../structures/ten_story_lab.toml"
-        ))
-        .unwrap(),
-    )
-    .unwrap();
-    let dir = std::env::temp_dir().join(format!("plant-ten-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(
-        dir.join(STRUCTURE_RESOURCE),
-        std::fs::read_to_string(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../structures/ten_story_lab.toml"
-        ))
-        .unwrap(),
-    )
-    .unwrap();
+    let (ten, dir) = ten_story_resources("plant-ten");
     let t = Plant::try_instantiate("restore-ten", Some(&dir), &guid_for(&ten))
         .expect("ten-story instance");
     let mut s3: fmi2FMUstate = null_mut();
@@ -139,15 +117,7 @@ fn a_restored_state_repeats_the_run_bit_for_bit() {
 
 #[test]
 fn the_ten_story_structure_builds_a_ten_story_plant() {
-    let text = std::fs::read_to_string(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../structures/ten_story_lab.toml"
-    ))
-    .unwrap();
-    let ten = StructureFile::parse(&text).unwrap();
-    let dir = std::env::temp_dir().join(format!("plant-ten-story-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    std::fs::write(dir.join(STRUCTURE_RESOURCE), &text).unwrap();
+    let (ten, dir) = ten_story_resources("plant-ten-story");
     let p = Plant::try_instantiate("ten-story", Some(&dir), &guid_for(&ten)).expect("instantiate");
     // The default structure's GUID does not fit these resources.
     assert!(Plant::try_instantiate(

@@ -2,7 +2,7 @@
 //! inputs' value references and setting them (not every file uses each).
 #![allow(dead_code)]
 
-use fmi2_export::testing::TestInstance;
+use fmi2_export::testing::{resources_dir, TestInstance};
 use fmi2_export::types::*;
 use mr_damper_controller::*;
 
@@ -11,15 +11,9 @@ pub type Ctrl = TestInstance<MrDamperControllerFmu>;
 /// A resources folder `name` (in the temporary directory) with the structure file
 /// `structures/<file>` as the packer writes it.
 pub fn structure_resources(name: &str, file: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
-    std::fs::copy(
-        root.join("structures").join(file),
-        dir.join(STRUCTURE_RESOURCE),
-    )
-    .unwrap();
-    dir
+    let toml = std::fs::read_to_string(root.join("structures").join(file)).unwrap();
+    resources_dir(name, &[(STRUCTURE_RESOURCE, &toml)])
 }
 
 /// A resources folder of the delayed four-story controller, as the packer writes it.

@@ -1,7 +1,7 @@
 //! Drive the in-process IsolatedStructure through its C entry points, as an importer would.
 #![allow(dead_code)]
 
-use fmi2_export::testing::TestInstance;
+use fmi2_export::testing::{resources_dir, TestInstance};
 use fmi2_export::types::*;
 use isolated_structure::*;
 use semiactive::structure::StructureFile;
@@ -11,6 +11,17 @@ pub type Plant = TestInstance<IsolatedStructureFmu>;
 
 pub fn guid_for(structure: &StructureFile) -> String {
     fmi2_export::content_guid(&IsolatedStructureFmu::new(structure).0)
+}
+
+/// The ten-story lab structure and a resources folder `name` holding it, as the packer writes it.
+pub fn ten_story_resources(name: &str) -> (StructureFile, std::path::PathBuf) {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../structures/ten_story_lab.toml"
+    ))
+    .unwrap();
+    let dir = resources_dir(name, &[(STRUCTURE_RESOURCE, &text)]);
+    (StructureFile::parse(&text).unwrap(), dir)
 }
 
 /// A deterministic excitation for step k: a few incommensurate sines (no randomness needed to
