@@ -5,7 +5,7 @@
 //! at fmi2Instantiate to check the GUID it is given, so the generator lives inside the FMU binary.
 
 use crate::variables::{
-    Causality, EnumerationType, Initial, Unit, VarType, Variability, VariableTable, Vr,
+    Causality, EnumerationType, Initial, Unit, VarType, Variability, Variable, VariableTable, Vr,
 };
 use sha2::{Digest, Sha256};
 use std::fmt::Write;
@@ -303,25 +303,24 @@ fn render(info: &ModelInfo, guid: &str) -> String {
             .collect::<Vec<_>>()
             .join(" ")
     };
-    let knowns: Vec<Vr> = info
-        .table
-        .vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            v.causality == Causality::Input
-                || (v.causality == Causality::Parameter && v.initial == Some(Initial::Exact))
-        })
-        .map(|(i, _)| Vr(i as u32))
-        .collect();
+    // The variables that `keep` keeps, with their 0-based indices.
+    let indexed_where = |keep: fn(&Variable) -> bool| -> Vec<(usize, &Variable)> {
+        info.table
+            .vars
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| keep(v))
+            .collect()
+    };
+    let knowns: Vec<Vr> = indexed_where(|v| {
+        v.causality == Causality::Input
+            || (v.causality == Causality::Parameter && v.initial == Some(Initial::Exact))
+    })
+    .iter()
+    .map(|(i, _)| Vr(*i as u32))
+    .collect();
     let _ = writeln!(w, "  <ModelStructure>");
-    let outputs: Vec<_> = info
-        .table
-        .vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| v.causality == Causality::Output)
-        .collect();
+    let outputs = indexed_where(|v| v.causality == Causality::Output);
     if !outputs.is_empty() {
         let _ = writeln!(w, "    <Outputs>");
         for (i, v) in &outputs {
@@ -335,16 +334,10 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         }
         let _ = writeln!(w, "    </Outputs>");
     }
-    let initial_unknowns: Vec<_> = info
-        .table
-        .vars
-        .iter()
-        .enumerate()
-        .filter(|(_, v)| {
-            (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
-                || v.causality == Causality::CalculatedParameter
-        })
-        .collect();
+    let initial_unknowns = indexed_where(|v| {
+        (v.causality == Causality::Output && v.initial != Some(Initial::Exact))
+            || v.causality == Causality::CalculatedParameter
+    });
     if !initial_unknowns.is_empty() {
         let _ = writeln!(w, "    <InitialUnknowns>");
         for (i, _) in &initial_unknowns {
