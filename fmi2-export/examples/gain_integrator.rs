@@ -66,7 +66,7 @@ impl Model for GainIntegrator {
         Ok(Self::new())
     }
 
-    fn initialize(&self, v: &mut Values, _: f64, _: &Logger) -> Result<f64, String> {
+    fn initialize(&self, v: &mut Values, _: Start) -> Result<f64, String> {
         if v[self.vr.gain] == 0.0 {
             return Err("parameter \"gain\" = 0 is outside its allowed range (0, 100]".into());
         }
@@ -74,7 +74,7 @@ impl Model for GainIntegrator {
         Ok(0.0)
     }
 
-    fn do_step(&self, acc: &mut f64, v: &mut Values, _: f64, h: f64, _: &Logger) -> StepOutcome {
+    fn do_step(&self, acc: &mut f64, v: &mut Values, step: Step) -> StepOutcome {
         let u = v[self.vr.u];
         if u == 13.0 {
             panic!("unlucky input");
@@ -82,7 +82,7 @@ impl Model for GainIntegrator {
         if u == 666.0 {
             return StepOutcome::Discard("the input is evil".into());
         }
-        *acc += u * h;
+        *acc += u * step.h;
         self.write_outputs(*acc, v);
         StepOutcome::Done
     }

@@ -261,10 +261,11 @@ impl<M: Model> Instance<M> {
                 ));
             }
         }
-        match self
-            .model
-            .initialize(&mut self.values, self.start_time, &self.log)
-        {
+        let start = crate::Start {
+            t: self.start_time,
+            log: &self.log,
+        };
+        match self.model.initialize(&mut self.values, start) {
             Ok(running) => self.running = Some(running),
             Err(e) => return self.fail(format!("fmi2ExitInitializationMode: {e}")),
         }
@@ -461,10 +462,12 @@ impl<M: Model> Instance<M> {
             ));
             return fmi2Discard;
         };
-        match self
-            .model
-            .do_step(running, &mut self.values, t, h, &self.log)
-        {
+        let step = crate::Step {
+            t,
+            h,
+            log: &self.log,
+        };
+        match self.model.do_step(running, &mut self.values, step) {
             StepOutcome::Done => {
                 self.time = t + h;
                 // A feedthrough model's outputs at t + h depend on the inputs the master sets

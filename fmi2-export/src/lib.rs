@@ -44,6 +44,21 @@ pub enum StepOutcome {
     Discard(String),
 }
 
+/// fmi2ExitInitializationMode's moment: the instance's start time and its logger.
+#[derive(Clone, Copy)]
+pub struct Start<'a> {
+    pub t: f64,
+    pub log: &'a Logger,
+}
+
+/// One fmi2DoStep: from `t` to `t + h`, and the instance's logger.
+#[derive(Clone, Copy)]
+pub struct Step<'a> {
+    pub t: f64,
+    pub h: f64,
+    pub log: &'a Logger,
+}
+
 /// A model behind an FMU: its variable table and its physics. The model value itself is the
 /// fixed part (typically the value references of its variables); what initialization sets up is
 /// its [`Model::Running`] state, which the export layer keeps (none before
@@ -68,23 +83,11 @@ pub trait Model: Clone + Send + 'static {
     /// fmi2ExitInitializationMode: check every parameter (an `Err` names the parameter, its value
     /// and its allowed range), set up the internal state, and write the outputs and calculated
     /// parameters at the start time into `values`.
-    fn initialize(
-        &self,
-        values: &mut Values,
-        start_time: f64,
-        log: &Logger,
-    ) -> Result<Self::Running, String>;
+    fn initialize(&self, values: &mut Values, start: Start) -> Result<Self::Running, String>;
 
-    /// fmi2DoStep from `t` to `t + h` with the inputs in `values` held; write the outputs at
-    /// `t + h`. Must not allocate.
-    fn do_step(
-        &self,
-        running: &mut Self::Running,
-        values: &mut Values,
-        t: f64,
-        h: f64,
-        log: &Logger,
-    ) -> StepOutcome;
+    /// fmi2DoStep from `step.t` to `step.t + step.h` with the inputs in `values` held; write the
+    /// outputs at the end of the step. Must not allocate.
+    fn do_step(&self, running: &mut Self::Running, values: &mut Values, step: Step) -> StepOutcome;
 
     /// Recompute the outputs that feed through from inputs changed since the last step (only for
     /// models that declare output dependencies on inputs). Must not allocate.

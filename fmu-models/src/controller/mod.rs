@@ -14,7 +14,7 @@
 pub mod docs;
 pub mod variables;
 
-use fmi2_export::{Logger, Model, ModelInfo, StepOutcome, Values};
+use fmi2_export::{Logger, Model, ModelInfo, Start, Step, StepOutcome, Values};
 use semiactive::controller::{
     ControllerConfig, ControllerInputs, ControllerOutputs, ForceLaw, MrDamperController,
 };
@@ -320,12 +320,7 @@ impl Model for MrDamperControllerFmu {
         Self::try_with_timing(&structure, timing)
     }
 
-    fn initialize(
-        &self,
-        values: &mut Values,
-        _start_time: f64,
-        log: &Logger,
-    ) -> Result<MrDamperController, String> {
+    fn initialize(&self, values: &mut Values, start: Start) -> Result<MrDamperController, String> {
         let config = self.config(values)?;
         let mut controller = MrDamperController::new(config).map_err(|e| e.to_string())?;
         self.capacity_warned.set(false);
@@ -336,7 +331,7 @@ impl Model for MrDamperControllerFmu {
         values[self.layout.gamma_used] = s.gamma_used;
         values[self.layout.riccati_residual] = s.riccati_residual;
         values[self.layout.kalman_residual] = s.kalman_residual;
-        log.event(&format!(
+        start.log.event(&format!(
             "MRDamperController: forceLaw {:?}, voltageLaw {:?}, feedback {:?}, gamma_min {}, gamma {}, Riccati residual {:e}, Kalman residual {:e}",
             controller.config().force_law,
             controller.voltage_law(),
@@ -357,14 +352,8 @@ impl Model for MrDamperControllerFmu {
         }
     }
 
-    fn do_step(
-        &self,
-        c: &mut MrDamperController,
-        values: &mut Values,
-        t: f64,
-        h: f64,
-        log: &Logger,
-    ) -> StepOutcome {
+    fn do_step(&self, c: &mut MrDamperController, values: &mut Values, step: Step) -> StepOutcome {
+        let Step { t, h, log } = step;
         // Feedthrough: the export layer has refreshed the outputs at t from the inputs held over
         // the step, so v is what the master read; the outputs at t + h are computed when next
         // read (OUTPUTS_DEPEND_ON_INPUTS), from the inputs the master sets there.

@@ -26,7 +26,7 @@
 pub mod docs;
 pub mod variables;
 
-use fmi2_export::{Logger, Model, ModelInfo, StepOutcome, Values};
+use fmi2_export::{Model, ModelInfo, Start, Step, StepOutcome, Values};
 use semiactive::damper::driven::DRIVEN_STATE_LEN;
 use semiactive::damper::{DamperState, DrivenConfig, DrivenDamper};
 use std::path::Path;
@@ -91,15 +91,10 @@ impl Model for MrDamperFmu {
         Ok(Self::new())
     }
 
-    fn initialize(
-        &self,
-        values: &mut Values,
-        _start_time: f64,
-        log: &Logger,
-    ) -> Result<Running, String> {
+    fn initialize(&self, values: &mut Values, start: Start) -> Result<Running, String> {
         let config = self.config(values)?;
         let (x, _, v) = self.inputs(values);
-        log.event(&format!(
+        start.log.event(&format!(
             "MRDamper: damper {:?}, vMax {} V",
             config.damper, config.v_max
         ));
@@ -112,16 +107,9 @@ impl Model for MrDamperFmu {
         self.write_outputs(r, values);
     }
 
-    fn do_step(
-        &self,
-        r: &mut Running,
-        values: &mut Values,
-        _t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> StepOutcome {
+    fn do_step(&self, r: &mut Running, values: &mut Values, step: Step) -> StepOutcome {
         let (x, xd, v) = self.inputs(values);
-        if let Err(e) = r.step(x, xd, v, h) {
+        if let Err(e) = r.step(x, xd, v, step.h) {
             return StepOutcome::Discard(format!("{e} (inputs x = {x:?}, xd = {xd:?}, v = {v:?})"));
         }
         self.write_outputs(r, values);

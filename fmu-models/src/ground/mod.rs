@@ -12,7 +12,7 @@
 pub mod docs;
 pub mod variables;
 
-use fmi2_export::{Logger, Model, ModelInfo, StepOutcome, Values};
+use fmi2_export::{Model, ModelInfo, Start, Step, StepOutcome, Values};
 use semiactive::ground_motion::{samples, value_at, MotionKind, MotionSpec};
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -133,18 +133,13 @@ impl Model for GroundMotionFmu {
         Ok(Self::with_starts(resources, &starts))
     }
 
-    fn initialize(
-        &self,
-        values: &mut Values,
-        start_time: f64,
-        log: &Logger,
-    ) -> Result<Running, String> {
+    fn initialize(&self, values: &mut Values, start: Start) -> Result<Running, String> {
         let r = self.build(values)?;
         let l = &self.layout;
         values[l.peak] = semiactive::excitation::peak_abs(&r.samples);
         values[l.length] = r.step * r.samples.len().saturating_sub(1) as f64;
-        values[l.ag] = value_at(&r.samples, r.step, start_time);
-        log.event(&format!(
+        values[l.ag] = value_at(&r.samples, r.step, start.t);
+        start.log.event(&format!(
             "GroundMotion: {} samples at {} s, PGA {} m/s2",
             r.samples.len(),
             r.step,
@@ -153,15 +148,8 @@ impl Model for GroundMotionFmu {
         Ok(r)
     }
 
-    fn do_step(
-        &self,
-        r: &mut Running,
-        values: &mut Values,
-        t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> StepOutcome {
-        values[self.layout.ag] = value_at(&r.samples, r.step, t + h);
+    fn do_step(&self, r: &mut Running, values: &mut Values, step: Step) -> StepOutcome {
+        values[self.layout.ag] = value_at(&r.samples, r.step, step.t + step.h);
         StepOutcome::Done
     }
 

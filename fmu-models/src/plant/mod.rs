@@ -8,7 +8,7 @@
 pub mod docs;
 pub mod variables;
 
-use fmi2_export::{Logger, Model, ModelInfo, StepOutcome, Values};
+use fmi2_export::{Model, ModelInfo, Start, Step, StepOutcome, Values};
 use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use std::path::Path;
@@ -99,15 +99,10 @@ impl Model for IsolatedStructureFmu {
         Ok(Self::new(&structure))
     }
 
-    fn initialize(
-        &self,
-        values: &mut Values,
-        _start_time: f64,
-        log: &Logger,
-    ) -> Result<Running, String> {
+    fn initialize(&self, values: &mut Values, start: Start) -> Result<Running, String> {
         let mut r = Running::new(self.config(values)?)?;
         let config = &r.plant.config;
-        log.event(&format!(
+        start.log.event(&format!(
             "IsolatedStructure: {} stories, damper {:?}, isolation {}, modal frequencies {:?} Hz",
             config.building.stories(),
             config.damper,
@@ -127,16 +122,9 @@ impl Model for IsolatedStructureFmu {
         Ok(r)
     }
 
-    fn do_step(
-        &self,
-        r: &mut Running,
-        values: &mut Values,
-        _t: f64,
-        h: f64,
-        _log: &Logger,
-    ) -> StepOutcome {
+    fn do_step(&self, r: &mut Running, values: &mut Values, step: Step) -> StepOutcome {
         let inputs = self.inputs(values);
-        if let Err(e) = r.plant.step(&inputs, h) {
+        if let Err(e) = r.plant.step(&inputs, step.h) {
             return StepOutcome::Discard(format!(
                 "{e} (inputs ag = {:?}, v = {:?}, f_act = {:?})",
                 inputs.ag, inputs.v, inputs.f_act
