@@ -6,9 +6,7 @@ use semiactive::controller::{ControllerConfig, ControllerInputs, ForceLaw, MrDam
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
 use semiactive::kalman::Feedback;
-use semiactive::plant::{
-    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
-};
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use semiactive::voltage::VoltageLaw;
 use std::path::PathBuf;
@@ -95,15 +93,7 @@ pub fn plant_of(building: ShearBuilding, damper: Damper) -> IsolatedPlant {
     } else {
         LuGreParams::V_MAX
     };
-    IsolatedPlant::new(PlantConfig {
-        building,
-        damper,
-        isolation_locked: false,
-        v_max,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    })
-    .unwrap()
+    IsolatedPlant::new(PlantConfig::new(building, damper, v_max)).unwrap()
 }
 
 /// The controller FMU's defaults with `force_law`, `voltage_law`, on the N-story `design_model`.

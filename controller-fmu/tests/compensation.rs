@@ -14,9 +14,7 @@ use fmi2_export::types::*;
 use mr_damper_controller::*;
 use semiactive::damper::Damper;
 use semiactive::design_model::state_matrix;
-use semiactive::plant::{
-    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
-};
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::prediction::StatePredictor;
 use semiactive::sampling::{force_input, zero_order_hold};
 use semiactive::structure::StructureFile;
@@ -65,15 +63,7 @@ fn plant_run() -> Vec<[f64; 13]> {
 /// `x1` [m] at rest, the default integrator tolerances.
 fn lab_plant(damper: Damper, v_max: f64, x1: f64) -> IsolatedPlant {
     let building = StructureFile::four_story_lab().building().unwrap();
-    let mut plant = IsolatedPlant::new(PlantConfig {
-        building,
-        damper,
-        isolation_locked: false,
-        v_max,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    })
-    .unwrap();
+    let mut plant = IsolatedPlant::new(PlantConfig::new(building, damper, v_max)).unwrap();
     let mut y = plant.state().to_vec();
     y[0] = x1;
     plant.set_state(&y).unwrap();

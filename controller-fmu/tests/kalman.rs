@@ -139,12 +139,9 @@ fn the_estimate_follows_the_four_story_plant_without_a_damper() {
     // 4 s one of semiactive/tests/kalman.rs; the floor h RMS(ag) / RMS(xd[1]) is about 1.2 %).
     let building = StructureFile::four_story_lab().building().unwrap();
     let mut plant = IsolatedPlant::new(PlantConfig {
-        building,
-        damper: Damper::None,
-        isolation_locked: false,
-        v_max: 0.0,
         rel_tol: 1e-8,
         abs_tol: 1e-12,
+        ..PlantConfig::new(building, Damper::None, 0.0)
     })
     .unwrap();
     let c = kalman("follows", 0);

@@ -30,6 +30,19 @@ pub struct PlantConfig {
 }
 
 impl PlantConfig {
+    /// `building` with `damper` driven up to `v_max` \[V\], the isolation layer free, the default
+    /// integrator tolerances (the plant FMU's defaults but vMax).
+    pub fn new(building: ShearBuilding, damper: Damper, v_max: f64) -> Self {
+        PlantConfig {
+            building,
+            damper,
+            isolation_locked: false,
+            v_max,
+            rel_tol: DEFAULT_REL_TOL,
+            abs_tol: DEFAULT_ABS_TOL,
+        }
+    }
+
     pub fn validate(&self) -> Result<(), InvalidParameter> {
         self.building.validate()?;
         self.damper.validate()?;

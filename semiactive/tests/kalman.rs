@@ -252,12 +252,9 @@ fn the_estimator_step_is_exact_for_held_inputs() {
 fn four_story_plant(damper: Damper) -> (ShearBuilding, IsolatedPlant) {
     let b = structure("four_story_lab").building().unwrap();
     let plant = IsolatedPlant::new(PlantConfig {
-        building: b.clone(),
-        damper,
-        isolation_locked: false,
-        v_max: LuGreParams::V_MAX,
         rel_tol: 1e-8,
         abs_tol: 1e-12,
+        ..PlantConfig::new(b.clone(), damper, LuGreParams::V_MAX)
     })
     .unwrap();
     (b, plant)

@@ -4,20 +4,11 @@
 
 use semiactive::damper::{BoucWenParams, BoucWenState, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
-use semiactive::plant::{
-    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
-};
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::structure::{ShearBuilding, StructureFile};
 
 fn config(damper: Damper) -> PlantConfig {
-    PlantConfig {
-        building: ShearBuilding::four_story_lab(),
-        damper,
-        isolation_locked: false,
-        v_max: LuGreParams::V_MAX,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    }
+    PlantConfig::new(ShearBuilding::four_story_lab(), damper, LuGreParams::V_MAX)
 }
 
 /// A seeded random stepwise voltage in [0, vmax], a new level every 0.2 s.
