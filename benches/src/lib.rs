@@ -42,11 +42,7 @@ pub fn study_config(ag: Vec<f64>) -> master::study::StudyConfig {
 /// `duration` seconds at 1 kHz. Its components have periods dividing the duration, so cycling
 /// through the samples is a continuous signal.
 pub fn excitation(duration: f64) -> Vec<f64> {
-    BandLimitedRandom {
-        duration,
-        ..BandLimitedRandom::default()
-    }
-    .samples()
+    BandLimitedRandom::lasting(duration).samples()
 }
 
 pub fn four_story() -> ShearBuilding {

@@ -83,8 +83,7 @@ fn measured(out: &PlantOutputs, f_meas: f64) -> [f64; 13] {
 /// As [`plant_run`] with the ground acceleration `ag(k)` held over [t_k, t_k+1].
 fn plant_run_with(ag: impl Fn(usize) -> f64) -> Vec<[f64; 13]> {
     let mut plant = lab_plant(Damper::None, 0.0, 5e-3);
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let (mut out, mut scratch) = plant.output_buffers();
     (0..=STEPS)
         .map(|k| {
             let u = PlantInputs {
@@ -398,8 +397,7 @@ fn ideal_loop(
         fmi2OK
     );
     let (vrs, truth_vrs) = (input_vrs(&compensated), input_vrs(&truth));
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let (mut out, mut scratch) = plant.output_buffers();
     let mut f_before = 0.0;
     let (mut published, mut expected) = (Vec::new(), Vec::new());
     for k in 0..=STEPS {
@@ -483,8 +481,7 @@ fn damper_loop_miss(prediction_force: i32, name: &str) -> f64 {
     assert_eq!(c.set_bool("delayCompensation", true), fmi2OK);
     assert_eq!(c.set_int("predictionForce", prediction_force), fmi2OK);
     let vrs = input_vrs(&c);
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let (mut out, mut scratch) = plant.output_buffers();
     let mut v = 0.0;
     let (mut miss, mut change, mut xd_before) = (0.0, 0.0, 0.0);
     let steps = 3000;

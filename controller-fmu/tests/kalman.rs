@@ -7,7 +7,7 @@ use fmi2_export::types::*;
 use mr_damper_controller::*;
 use semiactive::damper::Damper;
 use semiactive::excitation::BandLimitedRandom;
-use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs};
 use semiactive::structure::StructureFile;
 
 #[global_allocator]
@@ -147,13 +147,8 @@ fn the_estimate_follows_the_four_story_plant_without_a_damper() {
     let c = kalman("follows", 0);
     c.init();
     let vrs = input_vrs(&c);
-    let ag = BandLimitedRandom {
-        duration: 3.0,
-        ..BandLimitedRandom::default()
-    }
-    .samples();
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let ag = BandLimitedRandom::lasting(3.0).samples();
+    let (mut out, mut scratch) = plant.output_buffers();
     let (mut err, mut sig) = ([0.0; 2], [0.0; 2]);
     for (k, &g) in ag.iter().enumerate() {
         let u = PlantInputs {

@@ -31,6 +31,14 @@ impl Default for BandLimitedRandom {
 }
 
 impl BandLimitedRandom {
+    /// The default excitation (seed 1, 0-20 Hz, 0.5 m/s2 RMS, 1 kHz) over `duration` seconds.
+    pub fn lasting(duration: f64) -> Self {
+        BandLimitedRandom {
+            duration,
+            ..BandLimitedRandom::default()
+        }
+    }
+
     /// Samples at t = 0, dt, ..., duration: a sum of equal-amplitude cosines at frequencies
     /// k / duration up to f_max with phases uniform in [0, 2 pi) drawn from ChaCha8 with the
     /// seed (so the same seed gives the same record on every platform), scaled to the RMS.

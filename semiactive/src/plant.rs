@@ -219,6 +219,11 @@ impl IsolatedPlant {
         self.y.len()
     }
 
+    /// Zeroed outputs and scratch buffer, sized for [`IsolatedPlant::outputs`].
+    pub fn output_buffers(&self) -> (PlantOutputs, Vec<f64>) {
+        (PlantOutputs::zeros(self.stories()), vec![0.0; self.dim()])
+    }
+
     /// Kinetic plus strain energy of the building in relative coordinates \[J\].
     pub fn structural_energy(&self) -> f64 {
         let n = self.stories();

@@ -17,11 +17,7 @@ fn amplitude_at(x: &[f64], dt: f64, f: f64) -> f64 {
 
 #[test]
 fn band_limited_random_has_its_rms_and_no_energy_above_20_hz() {
-    let e = BandLimitedRandom {
-        duration: 20.0,
-        ..Default::default()
-    };
-    let x = e.samples();
+    let x = BandLimitedRandom::lasting(20.0).samples();
     assert_eq!(x.len(), 20001);
     let body = &x[..20000]; // whole periods of every component
     let rms = (body.iter().map(|a| a * a).sum::<f64>() / body.len() as f64).sqrt();
@@ -33,19 +29,14 @@ fn band_limited_random_has_its_rms_and_no_energy_above_20_hz() {
     }
     assert_eq!(
         x,
-        BandLimitedRandom {
-            duration: 20.0,
-            ..Default::default()
-        }
-        .samples(),
+        BandLimitedRandom::lasting(20.0).samples(),
         "seeded: the same every time"
     );
     assert_ne!(
         x,
         BandLimitedRandom {
-            duration: 20.0,
             seed: 2,
-            ..Default::default()
+            ..BandLimitedRandom::lasting(20.0)
         }
         .samples()
     );

@@ -270,13 +270,8 @@ fn estimation_run(
     mut estimate: impl FnMut(&PlantOutputs) -> (f64, f64),
 ) -> ([f64; 2], f64) {
     let (_, mut plant) = four_story_plant(damper);
-    let ag = BandLimitedRandom {
-        duration: 4.0,
-        ..BandLimitedRandom::default()
-    }
-    .samples();
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let ag = BandLimitedRandom::lasting(4.0).samples();
+    let (mut out, mut scratch) = plant.output_buffers();
     let (mut err, mut sig, mut ag2) = ([0.0; 2], [0.0; 2], 0.0);
     for (k, &g) in ag.iter().enumerate() {
         let u = PlantInputs {

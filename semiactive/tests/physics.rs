@@ -102,11 +102,7 @@ fn run(
     ag_scale: f64,
     mut each: impl FnMut(usize, &IsolatedPlant, &PlantInputs, &PlantOutputs),
 ) {
-    let ag = BandLimitedRandom {
-        duration: seconds,
-        ..Default::default()
-    }
-    .samples();
+    let ag = BandLimitedRandom::lasting(seconds).samples();
     let mut p = IsolatedPlant::new(cfg).unwrap();
     let mut out = PlantOutputs::zeros(p.stories());
     let mut scratch = vec![0.0; p.dim()];
@@ -164,11 +160,7 @@ fn lugre_force_in_steady_sliding_matches_eq_8() {
 /// Simpson's rule on a 0.1 ms grid (inputs held over each 1 ms step, as in co-simulation).
 fn energy_balance(damper: Damper) -> (f64, f64) {
     let cfg = config(damper);
-    let ag = BandLimitedRandom {
-        duration: 10.0,
-        ..Default::default()
-    }
-    .samples();
+    let ag = BandLimitedRandom::lasting(10.0).samples();
     let mut p = IsolatedPlant::new(cfg).unwrap();
     let mut scratch = vec![0.0; p.dim()];
     let (mut w_in, mut w_c, mut w_d) = (0.0, 0.0, 0.0);
@@ -335,11 +327,7 @@ fn bouc_wen_damper_dissipates_and_stays_finite() {
         [input, damper, e[1], e[2]]
     };
     let mut total = [0.0; 4];
-    let ag = BandLimitedRandom {
-        duration: 2.0,
-        ..Default::default()
-    }
-    .samples();
+    let ag = BandLimitedRandom::lasting(2.0).samples();
     for &a in &ag[..ag.len() - 1] {
         let u = PlantInputs {
             ag: 5.0 * a,
