@@ -104,7 +104,7 @@
 
 use crate::damper::LuGreParams;
 use crate::math;
-use crate::params::{non_negative, positive, InvalidParameter};
+use crate::params::{non_negative, positive, state_length, InvalidParameter};
 
 /// Number of adapted parameters.
 pub const NUM_PARAMS: usize = 5;
@@ -548,13 +548,7 @@ impl Identifier {
     /// values, theta outside its bounds, |z_hat| > s1/theta_3 and dt_prev < 0, leaving `self`
     /// unchanged.
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), InvalidParameter> {
-        if s.len() != STATE_LEN {
-            return Err(InvalidParameter {
-                name: "identifier state length".into(),
-                value: s.len() as f64,
-                allowed: format!("[{STATE_LEN}, {STATE_LEN}]"),
-            });
-        }
+        state_length("identifier state length", s.len(), STATE_LEN)?;
         for i in 0..NUM_PARAMS {
             if !(s[i] >= self.th_lo[i] && s[i] <= self.th_hi[i]) {
                 return Err(InvalidParameter {

@@ -62,6 +62,20 @@ pub fn within(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), InvalidPar
     }
 }
 
+/// A saved state must hold exactly `expected` values; `name` says whose (e.g. "identifier
+/// state length").
+pub fn state_length(name: &str, len: usize, expected: usize) -> Result<(), InvalidParameter> {
+    if len == expected {
+        Ok(())
+    } else {
+        Err(InvalidParameter {
+            name: name.into(),
+            value: len as f64,
+            allowed: format!("[{expected}, {expected}]"),
+        })
+    }
+}
+
 /// The values a model parameter may take.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Allowed {

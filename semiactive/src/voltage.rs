@@ -26,7 +26,7 @@
 use crate::choice::selector;
 use crate::damper::LuGreParams;
 use crate::identification::{Identifier, IdentifierConfig, NUM_PARAMS, STATE_LEN};
-use crate::params::{positive, within, InvalidParameter};
+use crate::params::{positive, state_length, within, InvalidParameter};
 
 selector! {
     /// Which voltage law (the controller FMU's `voltageLaw`, see its [`Selector::ITEMS`](crate::choice::Selector::ITEMS)).
@@ -234,13 +234,7 @@ impl VoltageController {
 
     /// Restore a state written by [`state`](Self::state); on error nothing changes.
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), InvalidParameter> {
-        if s.len() != VOLTAGE_STATE_LEN {
-            return Err(InvalidParameter {
-                name: "controller state length".into(),
-                value: s.len() as f64,
-                allowed: format!("[{VOLTAGE_STATE_LEN}, {VOLTAGE_STATE_LEN}]"),
-            });
-        }
+        state_length("controller state length", s.len(), VOLTAGE_STATE_LEN)?;
         let mut a = self.adaptive.clone();
         a.set_state(&s[..STATE_LEN])?;
         self.fixed.set_state(&s[STATE_LEN..])?;
