@@ -465,92 +465,51 @@ fn design_model_without_damping_is_a_clear_error() {
     assert!(matches!(e, DesignError::NotHurwitz { .. }), "{e:?}");
 }
 
+/// A change to valid defaults that makes one parameter invalid.
+type Invalidate<W> = fn(&mut W);
+
+/// `design` refused with a parameter error naming `name`, its message the name and the range.
+fn assert_parameter_refused<D: std::fmt::Debug>(design: Result<D, DesignError>, name: &str) {
+    match design {
+        Err(DesignError::Parameter(p)) => {
+            assert_eq!(p.name, name);
+            let msg = DesignError::Parameter(p).to_string();
+            assert!(msg.contains(name) && msg.contains("allowed range"), "{msg}");
+        }
+        other => panic!("{name}: expected a parameter error, got {other:?}"),
+    }
+}
+
 #[test]
 fn invalid_weights_name_parameter_value_and_range() {
     let bld = four_story();
-    let cases: Vec<(HinfWeights, &str)> = vec![
-        (
-            HinfWeights {
-                rho: 0.0,
-                ..Default::default()
-            },
-            "rho",
-        ),
-        (
-            HinfWeights {
-                rho: f64::NAN,
-                ..Default::default()
-            },
-            "rho",
-        ),
-        (
-            HinfWeights {
-                m0: -1.0,
-                ..Default::default()
-            },
-            "m0",
-        ),
-        (
-            HinfWeights {
-                wc_hz: 0.0,
-                ..Default::default()
-            },
-            "wc",
-        ),
-        (
-            HinfWeights {
-                gamma_factor: 1.0,
-                ..Default::default()
-            },
-            "gammaFactor",
-        ),
-        (
-            HinfWeights {
-                gamma: -2.0,
-                ..Default::default()
-            },
-            "gamma",
-        ),
-        (
-            HinfWeights {
-                eps_rel: 0.0,
-                ..Default::default()
-            },
-            "epsRel",
-        ),
+    // each: the parameter refused and the change to the defaults that makes it invalid
+    let cases: [(&str, Invalidate<HinfWeights>); 7] = [
+        ("rho", |w| w.rho = 0.0),
+        ("rho", |w| w.rho = f64::NAN),
+        ("m0", |w| w.m0 = -1.0),
+        ("wc", |w| w.wc_hz = 0.0),
+        ("gammaFactor", |w| w.gamma_factor = 1.0),
+        ("gamma", |w| w.gamma = -2.0),
+        ("epsRel", |w| w.eps_rel = 0.0),
     ];
-    for (w, name) in cases {
-        match HinfDesign::new(&bld, &w) {
-            Err(DesignError::Parameter(p)) => {
-                assert_eq!(p.name, name);
-                let msg = DesignError::Parameter(p).to_string();
-                assert!(msg.contains(name) && msg.contains("allowed range"), "{msg}");
-            }
-            other => panic!("{name}: expected a parameter error, got {other:?}"),
-        }
+    for (name, change) in cases {
+        let mut w = HinfWeights::default();
+        change(&mut w);
+        assert_parameter_refused(HinfDesign::new(&bld, &w), name);
     }
     // per floor: the refused entry is named with its index
-    let with = |f: &dyn Fn(&mut LqrWeights)| {
-        let mut w = LqrWeights::for_stories(4);
-        f(&mut w);
-        w
-    };
-    let lcases: Vec<(LqrWeights, &str)> = vec![
-        (with(&|w| w.q_accel[0] = -1.0), "qAccel[1]"),
-        (with(&|w| w.q_drift[2] = -1.0), "qDrift[3]"),
-        (with(&|w| w.q_vel[3] = f64::INFINITY), "qVel[4]"),
-        (with(&|w| w.q_accel[1] = f64::NAN), "qAccel[2]"),
-        (with(&|w| w.r_force = 0.0), "rForce"),
+    let lcases: [(&str, Invalidate<LqrWeights>); 5] = [
+        ("qAccel[1]", |w| w.q_accel[0] = -1.0),
+        ("qDrift[3]", |w| w.q_drift[2] = -1.0),
+        ("qVel[4]", |w| w.q_vel[3] = f64::INFINITY),
+        ("qAccel[2]", |w| w.q_accel[1] = f64::NAN),
+        ("rForce", |w| w.r_force = 0.0),
     ];
-    for (w, name) in lcases {
-        match LqrDesign::new(&bld, &w) {
-            Err(DesignError::Parameter(p)) => {
-                assert_eq!(p.name, name);
-                let msg = DesignError::Parameter(p).to_string();
-                assert!(msg.contains(name) && msg.contains("allowed range"), "{msg}");
-            }
-            other => panic!("{name}: expected a parameter error, got {other:?}"),
-        }
+    for (name, change) in lcases {
+        let mut w = LqrWeights::for_stories(4);
+        change(&mut w);
+        assert_parameter_refused(LqrDesign::new(&bld, &w), name);
     }
     // nothing weighted, or the wrong number of weights: a design error saying so
     let none = LqrWeights::uniform(4, 0.0, 0.0, 0.0, 1e-3);

@@ -174,33 +174,21 @@ fn a_sensor_at_a_node_of_a_mode_is_refused_as_unobservable() {
     );
 }
 
+/// A change to valid defaults that makes one parameter invalid.
+type Invalidate<W> = fn(&mut W);
+
 #[test]
 fn noise_intensities_must_be_positive_and_finite() {
     let b = structure("four_story_lab").building().unwrap();
     let full = Sensors::full(4);
-    for (name, noise) in [
-        (
-            "kfQ",
-            KalmanNoise {
-                q: 0.0,
-                ..KalmanNoise::default()
-            },
-        ),
-        (
-            "kfRa",
-            KalmanNoise {
-                r_accel: -1.0,
-                ..KalmanNoise::default()
-            },
-        ),
-        (
-            "kfRx",
-            KalmanNoise {
-                r_disp: f64::NAN,
-                ..KalmanNoise::default()
-            },
-        ),
-    ] {
+    let cases: [(&str, Invalidate<KalmanNoise>); 3] = [
+        ("kfQ", |n| n.q = 0.0),
+        ("kfRa", |n| n.r_accel = -1.0),
+        ("kfRx", |n| n.r_disp = f64::NAN),
+    ];
+    for (name, change) in cases {
+        let mut noise = KalmanNoise::default();
+        change(&mut noise);
         match KalmanDesign::new(&b, &full, &noise) {
             Err(DesignError::Parameter(p)) => assert_eq!(p.name, name),
             other => panic!("{name}: {other:?}"),
