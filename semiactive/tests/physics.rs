@@ -199,17 +199,24 @@ fn energy_balance_holds_without_damper() {
     assert!(rel.abs() < 1e-10, "relative energy residual {rel:e}");
 }
 
-#[test]
-fn energy_balance_holds_with_the_lugre_damper() {
-    let (rel, share) = energy_balance(Damper::LuGre(LuGreParams::TABLE_I_CONVERGED));
-    println!("energy residual with LuGre: {rel:e} of the input work; damper share {share:.3}");
+/// The energy balance with `damper` (called `label`) closes, and the damper dissipates more
+/// than `min_share` of the input work.
+fn assert_energy_balance_with_damper(label: &str, damper: Damper, min_share: f64) {
+    let (rel, share) = energy_balance(damper);
+    println!("energy residual with {label}: {rel:e} of the input work; damper share {share:.3}");
     // |x'| has kinks where the velocity reverses: Simpson's rule loses order there (measured
-    // residual ~1e-9, without damper ~1e-13).
+    // residual ~1e-9 with LuGre, without damper ~1e-13).
     assert!(rel.abs() < 1e-7, "relative energy residual {rel:e}");
     assert!(
-        share > 0.1,
-        "the damper should dissipate a good share of the input, got {share}"
+        share > min_share,
+        "the damper should dissipate more than {min_share} of the input, got {share}"
     );
+}
+
+#[test]
+fn energy_balance_holds_with_the_lugre_damper() {
+    let lugre = Damper::LuGre(LuGreParams::TABLE_I_CONVERGED);
+    assert_energy_balance_with_damper("LuGre", lugre, 0.1);
 }
 
 #[test]
@@ -218,13 +225,7 @@ fn energy_balance_holds_with_the_bouc_wen_damper() {
         x0: 0.0,
         ..BoucWenParams::SPENCER_1997
     };
-    let (rel, share) = energy_balance(Damper::BoucWen(bw));
-    println!("energy residual with Bouc-Wen: {rel:e} of the input work; damper share {share:.3}");
-    assert!(rel.abs() < 1e-7, "relative energy residual {rel:e}");
-    assert!(
-        share > 0.05,
-        "the damper must dissipate a share of the input, got {share}"
-    );
+    assert_energy_balance_with_damper("Bouc-Wen", Damper::BoucWen(bw), 0.05);
 }
 
 #[test]
