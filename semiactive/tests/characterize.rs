@@ -52,6 +52,15 @@ fn generated_record(truth: &BoucWenParams, seconds: f64) -> DamperRecord {
     )
 }
 
+/// The fit of these tests: Spencer's voltage range (vMax = 2.25 V), two Nelder-Mead starts.
+fn two_starts() -> FitOptions {
+    FitOptions {
+        v_max: BoucWenParams::V_MAX,
+        starts: 2,
+        ..FitOptions::default()
+    }
+}
+
 /// Fit `truth`'s record with `opts`, print, and check the force and the parameters.
 fn recovers(truth: &BoucWenParams, seconds: f64, opts: &FitOptions) {
     let rec = generated_record(truth, seconds);
@@ -100,11 +109,7 @@ fn recovers(truth: &BoucWenParams, seconds: f64, opts: &FitOptions) {
 #[test]
 #[cfg_attr(debug_assertions, ignore = "release only: run with --release")]
 fn a_generated_record_gives_its_bouc_wen_parameters_back() {
-    let opts = FitOptions {
-        v_max: 2.25,
-        starts: 2,
-        ..FitOptions::default()
-    };
+    let opts = two_starts();
     recovers(&TRUTH, 3.0, &opts);
 }
 
@@ -115,10 +120,8 @@ fn a_generated_record_gives_its_bouc_wen_parameters_back() {
 fn with_fit_n_the_exponent_comes_back_too() {
     let truth = BoucWenParams { n: 1.8, ..TRUTH };
     let opts = FitOptions {
-        v_max: 2.25,
-        starts: 2,
         fit_n: true,
-        ..FitOptions::default()
+        ..two_starts()
     };
     recovers(&truth, 1.5, &opts);
 }
@@ -328,11 +331,7 @@ fn continuous_record() -> DamperRecord {
 fn the_voltage_form_needs_a_record_with_intermediate_voltages() {
     use semiactive::damper::characterize::VoltageForm;
     use semiactive::damper::joint::{characterize, TestRecord};
-    let opts = FitOptions {
-        v_max: 2.25,
-        starts: 2,
-        ..FitOptions::default()
-    };
+    let opts = two_starts();
     let (on_off, continuous) = (on_off_record(), continuous_record());
     let test = |name: &str, r: &DamperRecord| TestRecord::new(name.into(), r.clone(), 0.6).unwrap();
     let t0 = std::time::Instant::now();
