@@ -131,6 +131,11 @@ struct RunResult {
 }
 
 impl RunResult {
+    /// f_hat follows f: RMS(f_hat - f)/RMS(f) from 2 s on below 1 %.
+    fn assert_force_tracked(&self) {
+        assert!(self.rms_ratio < 0.01, "RMS ratio {}", self.rms_ratio);
+    }
+
     /// Each of the first `tol.len()` parameters (in [`NAMES`] order) within its relative
     /// tolerance at the end of the run.
     fn assert_final_errors_below(&self, tol: &[f64]) {
@@ -260,7 +265,7 @@ fn fig3_random_steps_default_configuration_converges_to_the_truth() {
         60.0,
         1,
     );
-    assert!(r.rms_ratio < 0.01, "RMS ratio {}", r.rms_ratio);
+    r.assert_force_tracked();
     r.assert_final_errors_below(&[0.02, 0.02, 0.02, 0.02, 0.05, 0.15]);
     // Fc (the sliding force level) is found first; s2a and s2b take longest.
     assert!(
@@ -281,7 +286,7 @@ fn fig3_random_steps_papers_observer_gain_tracks_the_force_but_biases_the_parame
         60.0,
         1,
     );
-    assert!(r.rms_ratio < 0.01, "RMS ratio {}", r.rms_ratio);
+    r.assert_force_tracked();
 }
 
 #[test]
@@ -293,7 +298,7 @@ fn sinusoidal_velocity_converges_except_the_voltage_dependent_damping_is_slower(
         60.0,
         2,
     );
-    assert!(r.rms_ratio < 0.01, "RMS ratio {}", r.rms_ratio);
+    r.assert_force_tracked();
     r.assert_final_errors_below(&[0.05; 5]);
     let r = run(
         "Modulated two-sine velocity, the paper's L = 0.05",
@@ -302,7 +307,7 @@ fn sinusoidal_velocity_converges_except_the_voltage_dependent_damping_is_slower(
         30.0,
         2,
     );
-    assert!(r.rms_ratio < 0.01, "RMS ratio {}", r.rms_ratio);
+    r.assert_force_tracked();
 }
 
 #[test]
