@@ -72,6 +72,7 @@ use crate::design_model::{state_matrix, DesignError};
 use crate::linalg::{self, hinf_norm, solve_riccati, NormResult, RiccatiSolution};
 use crate::math;
 use crate::params::{non_negative, positive, InvalidParameter};
+use crate::sampling::ground_input;
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;
@@ -171,7 +172,7 @@ impl GeneralizedPlant {
         let n = building.stories();
         let wc_rad_s = 2.0 * PI * wc_hz;
         let a_p = state_matrix(building);
-        let b_p1 = DVector::from_fn(2 * n, |i, _| if i >= n { -1.0 } else { 0.0 });
+        let b_p1 = ground_input(building);
         let weighted_floors: Vec<usize> = if n == 1 { vec![1] } else { (2..=n).collect() };
         let nw = weighted_floors.len();
         let c_p = DMatrix::from_fn(nw, 2 * n, |r, j| a_p[(n + weighted_floors[r] - 1, j)]);

@@ -40,6 +40,7 @@
 use crate::design_model::{state_matrix, DesignError};
 use crate::linalg::{self, solve_riccati, RiccatiSolution};
 use crate::params::{non_negative, positive, InvalidParameter};
+use crate::sampling::force_input;
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 
@@ -170,8 +171,7 @@ impl LqrDesign {
         let a = state_matrix(building);
         linalg::require_hurwitz(&a, "A_p of the design model")?;
         let m1 = building.m[0];
-        let mut b = DVector::zeros(2 * n);
-        b[n] = -1.0 / m1;
+        let b = force_input(building);
         // absolute accelerations a = C_a x_p + d_a f
         let c_a = a.rows(n, n).into_owned();
         let mut d_a = DVector::zeros(n);
