@@ -48,7 +48,7 @@ use crate::choice::selector;
 use crate::design_model::{state_matrix, DesignError};
 use crate::linalg::{balance, solve_discrete_riccati, solve_riccati, RiccatiSolution};
 use crate::params::{non_negative, positive, InvalidParameter};
-use crate::sampling::{force_input, ground_input, saved_state, zero_order_hold, SAME_STEP};
+use crate::sampling::{force_input, ground_input, same_step, saved_state, zero_order_hold};
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 
@@ -601,12 +601,11 @@ impl CurrentEstimator {
         Ok(())
     }
 
-    /// Design the sampled filter for the step `h` unless the current one is for the same step to
-    /// [`SAME_STEP`] (allocates). The only failure, a step the discrete Riccati equation cannot be
-    /// solved for, names the step and changes nothing.
+    /// Design the sampled filter for the step `h` unless the current one serves it ([`same_step`])
+    /// (allocates). The only failure, a step the discrete Riccati equation cannot be solved for,
+    /// names the step and changes nothing.
     pub fn prepare(&mut self, h: f64) -> Result<(), String> {
-        let same = |s: &SampledKalmanDesign| (s.h - h).abs() <= SAME_STEP * s.h;
-        if !self.sampled.as_ref().is_some_and(same) {
+        if !self.sampled.as_ref().is_some_and(|s| same_step(s.h, h)) {
             let s = self
                 .design
                 .sampled(h)

@@ -8,7 +8,7 @@
 
 use crate::choice::selector;
 use crate::design_model::state_matrix;
-use crate::sampling::{force_input, ground_input, saved_state, zero_order_hold, SAME_STEP};
+use crate::sampling::{force_input, ground_input, same_step, saved_state, zero_order_hold};
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 
@@ -43,8 +43,8 @@ selector! {
 /// prediction implies: e = s_k - (Phi s_(k-1) + gamma_f f_(k-1)), ag_hat the weighted
 /// least-squares solution of gamma_ag ag_hat = e (see [`StatePredictor::predict`]). ag_hat = 0 at the first step and
 /// after a step-size change (no previous prediction over the same step). Sampled when a step size
-/// is first seen or changes by more than [`SAME_STEP`] (allocates once), allocation-free
-/// otherwise.
+/// is first seen or changes by more than [`SAME_STEP`](crate::sampling::SAME_STEP) (allocates
+/// once), allocation-free otherwise.
 #[derive(Clone, Debug)]
 pub struct StatePredictor {
     a: DMatrix<f64>,
@@ -90,10 +90,6 @@ impl StatePredictor {
         }
     }
 
-    fn same_step(sampled: f64, h: f64) -> bool {
-        (sampled - h).abs() <= SAME_STEP * sampled
-    }
-
     /// Phi, gamma_f (the sampled Kalman filter's, bit for bit) and gamma_ag for `h` (allocates).
     fn sample(&mut self, h: f64) {
         (self.phi, self.gamma) = zero_order_hold(&self.a, &self.b, h);
@@ -119,8 +115,8 @@ impl StatePredictor {
     /// alike, xd\[1\] of the clipped on-off case (f) 1.15 instead of 1.40 of the one-step change
     /// and xd\[2..4\] 0.03 instead of 0.10, xd\[1\] of (d), (g) 2-9 % worse.
     pub fn predict(&mut self, x: &[f64], xd: &[f64], f: f64, h: f64) {
-        let continues = self.previous_h > 0.0 && Self::same_step(self.previous_h, h);
-        if !Self::same_step(self.h, h) {
+        let continues = self.previous_h > 0.0 && same_step(self.previous_h, h);
+        if !same_step(self.h, h) {
             self.sample(h);
         }
         let n = x.len();

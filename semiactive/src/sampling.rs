@@ -46,6 +46,12 @@ pub fn ground_input(building: &ShearBuilding) -> DVector<f64> {
 /// step 1e-9 away differs from the exact one by about 1e-9 of itself.
 pub const SAME_STEP: f64 = 1e-9;
 
+/// Whether a design sampled with the step `sampled` serves the step `h` ([`SAME_STEP`]; false
+/// for a NaN `sampled`, none yet).
+pub fn same_step(sampled: f64, h: f64) -> bool {
+    (sampled - h).abs() <= SAME_STEP * sampled
+}
+
 /// A saved state `[x (nx values), h]` of a block run at the step size h (a restored FMU state):
 /// `nx + 1` values, all finite, h >= 0. `what` and `owner` name them in the message ("Kalman
 /// state", "estimator"). Returns x and h.
