@@ -236,6 +236,12 @@ mod tests {
         [c1 * yd + p.k1 * (x - p.x0), yd, zd, -p.eta * (s.u - v)]
     }
 
+    /// [force, y', z', u'], in the order of [`spencer`].
+    fn force_and_rates(r: BoucWenRates) -> [f64; 4] {
+        let [yd, zd, ud] = r.state_rates;
+        [r.force, yd, zd, ud]
+    }
+
     fn states() -> impl Iterator<Item = (f64, f64, BoucWenState, f64)> {
         (0..40).map(|k| {
             let t = k as f64 * 0.37;
@@ -258,14 +264,8 @@ mod tests {
     fn at_kappa_zero_the_rates_are_spencers_to_the_bit() {
         let p = BoucWenParams::SPENCER_1997;
         for (x, xd, s, v) in states() {
-            let r = p.rates(x, xd, s, v);
+            let got = force_and_rates(p.rates(x, xd, s, v));
             let want = spencer(&p, x, xd, s, v, s.u);
-            let got = [
-                r.force,
-                r.state_rates[0],
-                r.state_rates[1],
-                r.state_rates[2],
-            ];
             assert_eq!(
                 got.map(f64::to_bits),
                 want.map(f64::to_bits),
@@ -290,14 +290,8 @@ mod tests {
         assert!((p.voltage_effect(1e-6) / 1e-6 - 1.0).abs() < 1e-6);
         assert!(1.25 - p.voltage_effect(20.0) < 1e-6);
         for (x, xd, s, v) in states() {
-            let r = p.rates(x, xd, s, v);
+            let got = force_and_rates(p.rates(x, xd, s, v));
             let want = spencer(&p, x, xd, s, v, (1.0 - (-0.8 * s.u).exp()) / 0.8);
-            let got = [
-                r.force,
-                r.state_rates[0],
-                r.state_rates[1],
-                r.state_rates[2],
-            ];
             for (g, w) in got.iter().zip(want) {
                 assert!(
                     (g - w).abs() <= 1e-12 * w.abs().max(1.0),
