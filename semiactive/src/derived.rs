@@ -12,6 +12,7 @@
 //! The derivations live here, over the modules whose defaults they set (identification, voltage,
 //! hinf), so that none of those needs another one's constants.
 
+use crate::damper::lugre::z_after_held_step;
 use crate::damper::{BoucWenParams, Damper, DamperModel, LuGreParams};
 use crate::design_model::DesignError;
 use crate::hinf::{HinfDesign, HinfWeights};
@@ -222,7 +223,8 @@ pub fn equivalent_lugre(
 
 /// For a fixed a0: the LuGre [s0a, s0b, s1, s2a, s2b] that minimize the squared force error over
 /// `rec` with each bounded below ([`MIN_TERM_SHARE`]), and that squared error (`btb` = sum f^2).
-/// z follows eq. (6) exactly over each sample step `dt` with x' held (as `fit_lugre`).
+/// z follows eq. (6) exactly over each sample step `dt` with x' held ([`z_after_held_step`], as
+/// `fit_lugre`).
 fn bounded_fit(
     rec: &crate::damper::fit::DamperRecord,
     dt: f64,
@@ -242,11 +244,7 @@ fn bounded_fit(
                 m[r][c] += row[r] * row[c];
             }
         }
-        let rate = a0 * xd.abs();
-        if rate > 0.0 {
-            let z_eq = xd.signum() / a0;
-            z = z_eq + (z - z_eq) * math::exp(-rate * dt);
-        }
+        z = z_after_held_step(z, xd, a0, dt);
     }
     let lower: [f64; P] = std::array::from_fn(|j| {
         if m[j][j] > 0.0 {

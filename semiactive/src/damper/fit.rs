@@ -11,6 +11,7 @@
 //!   grid, then golden-section refinement) with the linear parameters, and optionally a constant
 //!   force offset, solved exactly by linear least squares for each a0. Fc = s0a / a0.
 
+use super::lugre::z_after_held_step;
 use super::{Damper, DrivenConfig, DrivenDamper, LuGreParams};
 use crate::math;
 use nalgebra::{DMatrix, DVector};
@@ -486,12 +487,7 @@ fn accumulate(
             }
         }
         *btb += f * f;
-        // Exact z over the step with x' held: z -> sgn(x')/a0 at rate a0 |x'|.
-        let rate = a0 * xd.abs();
-        if rate > 0.0 {
-            let z_eq = xd.signum() / a0;
-            z = z_eq + (z - z_eq) * math::exp(-rate * rec.dt(i));
-        }
+        z = z_after_held_step(z, xd, a0, rec.dt(i));
     }
 }
 

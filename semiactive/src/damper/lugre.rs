@@ -7,6 +7,7 @@
 //!
 //! Every parameter is declared once, in [`LuGreParams::FIELDS`].
 
+use crate::math;
 use crate::params::{check_all, param_field, Allowed, Field, InvalidParameter};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -94,6 +95,18 @@ impl LuGreParams {
     pub fn steady_sliding_force(&self, xd: f64, v: f64) -> f64 {
         xd.signum() * self.fc * (1.0 + self.sigma0b / self.sigma0a * v)
             + (self.sigma2a + self.sigma2b * v) * xd
+    }
+}
+
+/// z after a step `dt` with x' held at `xd`: eq. (6) solved exactly, z relaxing towards
+/// sgn(x') / a0 at the rate a0 |x'| (the LuGre fits' discretization, for any a0 they try).
+pub fn z_after_held_step(z: f64, xd: f64, a0: f64, dt: f64) -> f64 {
+    let rate = a0 * xd.abs();
+    if rate > 0.0 {
+        let z_eq = xd.signum() / a0;
+        z_eq + (z - z_eq) * math::exp(-rate * dt)
+    } else {
+        z
     }
 }
 
