@@ -6,9 +6,7 @@ use semiactive::controller::{ControllerConfig, ControllerInputs, ForceLaw, MrDam
 use semiactive::damper::{BoucWenParams, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
 use semiactive::kalman::Feedback;
-use semiactive::plant::{
-    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
-};
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::structure::{ShearBuilding, StructureFile};
 use semiactive::voltage::VoltageLaw;
 use std::path::PathBuf;
@@ -44,11 +42,7 @@ pub fn study_config(ag: Vec<f64>) -> master::study::StudyConfig {
 /// `duration` seconds at 1 kHz. Its components have periods dividing the duration, so cycling
 /// through the samples is a continuous signal.
 pub fn excitation(duration: f64) -> Vec<f64> {
-    BandLimitedRandom {
-        duration,
-        ..BandLimitedRandom::default()
-    }
-    .samples()
+    BandLimitedRandom::lasting(duration).samples()
 }
 
 pub fn four_story() -> ShearBuilding {
@@ -95,15 +89,7 @@ pub fn plant_of(building: ShearBuilding, damper: Damper) -> IsolatedPlant {
     } else {
         LuGreParams::V_MAX
     };
-    IsolatedPlant::new(PlantConfig {
-        building,
-        damper,
-        isolation_locked: false,
-        v_max,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    })
-    .unwrap()
+    IsolatedPlant::new(PlantConfig::new(building, damper, v_max)).unwrap()
 }
 
 /// The controller FMU's defaults with `force_law`, `voltage_law`, on the N-story `design_model`.

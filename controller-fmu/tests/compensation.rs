@@ -14,9 +14,7 @@ use fmi2_export::types::*;
 use mr_damper_controller::*;
 use semiactive::damper::Damper;
 use semiactive::design_model::state_matrix;
-use semiactive::plant::{
-    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
-};
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::prediction::StatePredictor;
 use semiactive::sampling::{force_input, zero_order_hold};
 use semiactive::structure::StructureFile;
@@ -65,15 +63,7 @@ fn plant_run() -> Vec<[f64; 13]> {
 /// `x1` [m] at rest, the default integrator tolerances.
 fn lab_plant(damper: Damper, v_max: f64, x1: f64) -> IsolatedPlant {
     let building = StructureFile::four_story_lab().building().unwrap();
-    let mut plant = IsolatedPlant::new(PlantConfig {
-        building,
-        damper,
-        isolation_locked: false,
-        v_max,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    })
-    .unwrap();
+    let mut plant = IsolatedPlant::new(PlantConfig::new(building, damper, v_max)).unwrap();
     let mut y = plant.state().to_vec();
     y[0] = x1;
     plant.set_state(&y).unwrap();
@@ -93,8 +83,7 @@ fn measured(out: &PlantOutputs, f_meas: f64) -> [f64; 13] {
 /// As [`plant_run`] with the ground acceleration `ag(k)` held over [t_k, t_k+1].
 fn plant_run_with(ag: impl Fn(usize) -> f64) -> Vec<[f64; 13]> {
     let mut plant = lab_plant(Damper::None, 0.0, 5e-3);
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let (mut out, mut scratch) = plant.output_buffers();
     (0..=STEPS)
         .map(|k| {
             let u = PlantInputs {
@@ -408,8 +397,7 @@ fn ideal_loop(
         fmi2OK
     );
     let (vrs, truth_vrs) = (input_vrs(&compensated), input_vrs(&truth));
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let (mut out, mut scratch) = plant.output_buffers();
     let mut f_before = 0.0;
     let (mut published, mut expected) = (Vec::new(), Vec::new());
     for k in 0..=STEPS {
@@ -493,8 +481,7 @@ fn damper_loop_miss(prediction_force: i32, name: &str) -> f64 {
     assert_eq!(c.set_bool("delayCompensation", true), fmi2OK);
     assert_eq!(c.set_int("predictionForce", prediction_force), fmi2OK);
     let vrs = input_vrs(&c);
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let (mut out, mut scratch) = plant.output_buffers();
     let mut v = 0.0;
     let (mut miss, mut change, mut xd_before) = (0.0, 0.0, 0.0);
     let steps = 3000;

@@ -174,33 +174,21 @@ fn a_sensor_at_a_node_of_a_mode_is_refused_as_unobservable() {
     );
 }
 
+/// A change to valid defaults that makes one parameter invalid.
+type Invalidate<W> = fn(&mut W);
+
 #[test]
 fn noise_intensities_must_be_positive_and_finite() {
     let b = structure("four_story_lab").building().unwrap();
     let full = Sensors::full(4);
-    for (name, noise) in [
-        (
-            "kfQ",
-            KalmanNoise {
-                q: 0.0,
-                ..KalmanNoise::default()
-            },
-        ),
-        (
-            "kfRa",
-            KalmanNoise {
-                r_accel: -1.0,
-                ..KalmanNoise::default()
-            },
-        ),
-        (
-            "kfRx",
-            KalmanNoise {
-                r_disp: f64::NAN,
-                ..KalmanNoise::default()
-            },
-        ),
-    ] {
+    let cases: [(&str, Invalidate<KalmanNoise>); 3] = [
+        ("kfQ", |n| n.q = 0.0),
+        ("kfRa", |n| n.r_accel = -1.0),
+        ("kfRx", |n| n.r_disp = f64::NAN),
+    ];
+    for (name, change) in cases {
+        let mut noise = KalmanNoise::default();
+        change(&mut noise);
         match KalmanDesign::new(&b, &full, &noise) {
             Err(DesignError::Parameter(p)) => assert_eq!(p.name, name),
             other => panic!("{name}: {other:?}"),
@@ -252,12 +240,9 @@ fn the_estimator_step_is_exact_for_held_inputs() {
 fn four_story_plant(damper: Damper) -> (ShearBuilding, IsolatedPlant) {
     let b = structure("four_story_lab").building().unwrap();
     let plant = IsolatedPlant::new(PlantConfig {
-        building: b.clone(),
-        damper,
-        isolation_locked: false,
-        v_max: LuGreParams::V_MAX,
         rel_tol: 1e-8,
         abs_tol: 1e-12,
+        ..PlantConfig::new(b.clone(), damper, LuGreParams::V_MAX)
     })
     .unwrap();
     (b, plant)
@@ -273,13 +258,8 @@ fn estimation_run(
     mut estimate: impl FnMut(&PlantOutputs) -> (f64, f64),
 ) -> ([f64; 2], f64) {
     let (_, mut plant) = four_story_plant(damper);
-    let ag = BandLimitedRandom {
-        duration: 4.0,
-        ..BandLimitedRandom::default()
-    }
-    .samples();
-    let mut out = PlantOutputs::zeros(4);
-    let mut scratch = vec![0.0; plant.dim()];
+    let ag = BandLimitedRandom::lasting(4.0).samples();
+    let (mut out, mut scratch) = plant.output_buffers();
     let (mut err, mut sig, mut ag2) = ([0.0; 2], [0.0; 2], 0.0);
     for (k, &g) in ag.iter().enumerate() {
         let u = PlantInputs {

@@ -4,20 +4,11 @@
 
 use semiactive::damper::{BoucWenParams, BoucWenState, Damper, LuGreParams};
 use semiactive::excitation::BandLimitedRandom;
-use semiactive::plant::{
-    IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs, DEFAULT_ABS_TOL, DEFAULT_REL_TOL,
-};
+use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::structure::{ShearBuilding, StructureFile};
 
 fn config(damper: Damper) -> PlantConfig {
-    PlantConfig {
-        building: ShearBuilding::four_story_lab(),
-        damper,
-        isolation_locked: false,
-        v_max: LuGreParams::V_MAX,
-        rel_tol: DEFAULT_REL_TOL,
-        abs_tol: DEFAULT_ABS_TOL,
-    }
+    PlantConfig::new(ShearBuilding::four_story_lab(), damper, LuGreParams::V_MAX)
 }
 
 /// A seeded random stepwise voltage in [0, vmax], a new level every 0.2 s.
@@ -111,11 +102,7 @@ fn run(
     ag_scale: f64,
     mut each: impl FnMut(usize, &IsolatedPlant, &PlantInputs, &PlantOutputs),
 ) {
-    let ag = BandLimitedRandom {
-        duration: seconds,
-        ..Default::default()
-    }
-    .samples();
+    let ag = BandLimitedRandom::lasting(seconds).samples();
     let mut p = IsolatedPlant::new(cfg).unwrap();
     let mut out = PlantOutputs::zeros(p.stories());
     let mut scratch = vec![0.0; p.dim()];
@@ -173,11 +160,7 @@ fn lugre_force_in_steady_sliding_matches_eq_8() {
 /// Simpson's rule on a 0.1 ms grid (inputs held over each 1 ms step, as in co-simulation).
 fn energy_balance(damper: Damper) -> (f64, f64) {
     let cfg = config(damper);
-    let ag = BandLimitedRandom {
-        duration: 10.0,
-        ..Default::default()
-    }
-    .samples();
+    let ag = BandLimitedRandom::lasting(10.0).samples();
     let mut p = IsolatedPlant::new(cfg).unwrap();
     let mut scratch = vec![0.0; p.dim()];
     let (mut w_in, mut w_c, mut w_d) = (0.0, 0.0, 0.0);
@@ -216,17 +199,24 @@ fn energy_balance_holds_without_damper() {
     assert!(rel.abs() < 1e-10, "relative energy residual {rel:e}");
 }
 
-#[test]
-fn energy_balance_holds_with_the_lugre_damper() {
-    let (rel, share) = energy_balance(Damper::LuGre(LuGreParams::TABLE_I_CONVERGED));
-    println!("energy residual with LuGre: {rel:e} of the input work; damper share {share:.3}");
+/// The energy balance with `damper` (called `label`) closes, and the damper dissipates more
+/// than `min_share` of the input work.
+fn assert_energy_balance_with_damper(label: &str, damper: Damper, min_share: f64) {
+    let (rel, share) = energy_balance(damper);
+    println!("energy residual with {label}: {rel:e} of the input work; damper share {share:.3}");
     // |x'| has kinks where the velocity reverses: Simpson's rule loses order there (measured
-    // residual ~1e-9, without damper ~1e-13).
+    // residual ~1e-9 with LuGre, without damper ~1e-13).
     assert!(rel.abs() < 1e-7, "relative energy residual {rel:e}");
     assert!(
-        share > 0.1,
-        "the damper should dissipate a good share of the input, got {share}"
+        share > min_share,
+        "the damper should dissipate more than {min_share} of the input, got {share}"
     );
+}
+
+#[test]
+fn energy_balance_holds_with_the_lugre_damper() {
+    let lugre = Damper::LuGre(LuGreParams::TABLE_I_CONVERGED);
+    assert_energy_balance_with_damper("LuGre", lugre, 0.1);
 }
 
 #[test]
@@ -235,13 +225,7 @@ fn energy_balance_holds_with_the_bouc_wen_damper() {
         x0: 0.0,
         ..BoucWenParams::SPENCER_1997
     };
-    let (rel, share) = energy_balance(Damper::BoucWen(bw));
-    println!("energy residual with Bouc-Wen: {rel:e} of the input work; damper share {share:.3}");
-    assert!(rel.abs() < 1e-7, "relative energy residual {rel:e}");
-    assert!(
-        share > 0.05,
-        "the damper must dissipate a share of the input, got {share}"
-    );
+    assert_energy_balance_with_damper("Bouc-Wen", Damper::BoucWen(bw), 0.05);
 }
 
 #[test]
@@ -344,11 +328,7 @@ fn bouc_wen_damper_dissipates_and_stays_finite() {
         [input, damper, e[1], e[2]]
     };
     let mut total = [0.0; 4];
-    let ag = BandLimitedRandom {
-        duration: 2.0,
-        ..Default::default()
-    }
-    .samples();
+    let ag = BandLimitedRandom::lasting(2.0).samples();
     for &a in &ag[..ag.len() - 1] {
         let u = PlantInputs {
             ag: 5.0 * a,
