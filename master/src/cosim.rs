@@ -83,6 +83,19 @@ struct CachedImport {
 
 static IMPORTS: std::sync::Mutex<Vec<CachedImport>> = std::sync::Mutex::new(Vec::new());
 
+/// Unload the cached FMU libraries and delete their extracted folders (the `fmi` crate's
+/// temporary directories, removed when the last import is dropped). A static is never dropped, so
+/// without this every process would leave its extracted FMUs in the temporary folder. Call it when
+/// no [`Fmu`] is alive any more; `cosim` does before it exits.
+pub fn release_imports() {
+    let cached = std::mem::take(&mut *IMPORTS.lock().unwrap_or_else(|p| p.into_inner()));
+    for c in cached {
+        // The library first: Windows cannot delete a DLL that is still loaded.
+        drop(c._library);
+        drop(c.import);
+    }
+}
+
 fn shared_import(name: &str, path: &Path) -> Result<std::sync::Arc<Fmi2Import>, String> {
     if !path.exists() {
         return Err(format!(

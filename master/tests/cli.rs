@@ -530,3 +530,33 @@ fn ssp_write_delay_compensation_binds_it_in_every_case() {
         }
     }
 }
+
+/// A run deletes the FMUs it extracted (the `fmi` crate's temporary folders) before it exits,
+/// whether it succeeds or fails after loading them: `TMPDIR` is a folder of its own for each
+/// run, empty afterwards.
+#[test]
+fn a_run_leaves_no_extracted_fmus_behind() {
+    let d = tmp("no-leftovers");
+    let out = d.join("run.csv");
+    let out = out.to_str().unwrap();
+    // (extra arguments, exit status): a complete run, and one that fails after loading both
+    // FMUs (an output neither has).
+    for (extra, code) in [(&[][..], 0), (&["--record", "plant.nosuch"][..], 1)] {
+        let scratch = d.join(format!("tmp-{code}"));
+        std::fs::create_dir_all(&scratch).unwrap();
+        let run = std::process::Command::new(env!("CARGO_BIN_EXE_cosim"))
+            .current_dir(project_data::repo_root())
+            .env("TMPDIR", &scratch)
+            .args(["run", "--duration", "0.05", "--out", out])
+            .args(extra)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(code), "{err}");
+        let left: Vec<_> = std::fs::read_dir(&scratch)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert!(left.is_empty(), "left in TMPDIR: {left:?}");
+    }
+}

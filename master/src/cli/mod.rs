@@ -181,7 +181,9 @@ where
 /// refusals), run, and print a failure; exit status 0, 1 (the run failed) or 2 (a usage error).
 pub fn main() -> ExitCode {
     let matches = <Cli as clap::CommandFactory>::command().get_matches();
-    match execute(&matches) {
+    let result = execute(&matches);
+    crate::cosim::release_imports();
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Usage(e)) => {
             eprintln!("cosim: error: {e}");
