@@ -32,6 +32,7 @@ import glob
 import hashlib
 import io
 import os
+import shutil
 import subprocess
 import sys
 import tarfile
@@ -92,10 +93,20 @@ def bundle(cosim: Path, args: list[str]) -> tuple[bytes, list[str]]:
     return buf.getvalue(), args
 
 
+def unpacked_root(archive: bytes) -> Path:
+    """Where a worker keeps the archive unpacked, shared by its tasks (named by its digest)."""
+    digest = hashlib.sha256(archive).hexdigest()[:16]
+    return Path(tempfile.gettempdir()) / f"cosim-evaluate-{digest}"
+
+
+def forget_archive(archive: bytes) -> None:
+    """In a worker, after the last shard: delete the unpacked archive (82 MB a build)."""
+    shutil.rmtree(unpacked_root(archive), ignore_errors=True)
+
+
 def run_shard(shard: int, shards: int, args: list[str], archive: bytes, done_csv: str) -> dict:
     """In a worker: unpack the archive once, run one shard, return its header and rows."""
-    digest = hashlib.sha256(archive).hexdigest()[:16]
-    root = Path(tempfile.gettempdir()) / f"cosim-evaluate-{digest}"
+    root = unpacked_root(archive)
     if not (root / ".unpacked").exists():
         tmp = Path(tempfile.mkdtemp(dir=tempfile.gettempdir()))
         with tarfile.open(fileobj=io.BytesIO(archive), mode="r:gz") as tar:
@@ -104,8 +115,8 @@ def run_shard(shard: int, shards: int, args: list[str], archive: bytes, done_csv
         (tmp / ".unpacked").write_text("")
         try:
             os.replace(tmp, root)
-        except OSError:  # another task of this worker unpacked it first
-            pass
+        except OSError:  # another task of this worker unpacked it first: keep that one
+            shutil.rmtree(tmp, ignore_errors=True)
     out = Path(tempfile.mkdtemp(prefix=f"shard{shard}-"))
     if done_csv:
         (out / "per_record.csv").write_text(done_csv)
@@ -115,6 +126,7 @@ def run_shard(shard: int, shards: int, args: list[str], archive: bytes, done_csv
                        capture_output=True, text=True)
     rows_path = out / "per_record.csv"
     text = rows_path.read_text() if rows_path.exists() else ""
+    shutil.rmtree(out, ignore_errors=True)
     return {"shard": shard, "returncode": p.returncode, "csv": text,
             "stderr": p.stderr[-2000:], "stdout": p.stdout[-500:]}
 
@@ -198,6 +210,10 @@ def main(argv=None) -> int:
                 print(f"dask_evaluate: {i}/{shards} shards, {new_rows} runs, {el:.0f} s, "
                       f"{el / i * (shards - i):.0f} s left", file=sys.stderr)
     finally:
+        try:
+            client.run(forget_archive, archive)
+        except Exception as e:  # a worker gone: its folder stays, the results do not depend on it
+            print(f"dask_evaluate: could not clean the workers' folders: {e}", file=sys.stderr)
         client.close()
         if cluster is not None:
             cluster.close()

@@ -205,10 +205,17 @@ def test_dask_local_cluster_gives_the_local_rows(tmp_path):
     evaluate(local, *args)
     exe = REPO / "target/release/cosim"
     assert exe.is_file(), "cargo build --release -p master --bin cosim"
+    scratch = tmp_path / "tmpdir"
+    scratch.mkdir()
     p = subprocess.run([sys.executable, str(REPO / "scripts/dask_evaluate.py"), "--workers", "2",
                         "--tasks", "5", "--cosim", str(exe), "--", *args, "--out", str(dask)],
-                       cwd=REPO, capture_output=True, text=True, timeout=900)
+                       cwd=REPO, capture_output=True, text=True, timeout=900,
+                       env={**os.environ, "TMPDIR": str(scratch)})
     assert p.returncode == 0, p.stderr[-3000:]
+    # The workers' unpacked archive, the shards' folders and the extracted FMUs are gone (Dask's
+    # own scratch space may stay).
+    left = [f.name for f in scratch.iterdir() if not f.name.startswith("dask-scratch")]
+    assert left == [], left
     key = lambda r: (r["record"], r["case"], r["draw"])
     assert sorted(rows(local / "per_record.csv"), key=key) == sorted(rows(dask / "per_record.csv"), key=key)
     assert (local / "criteria.csv").read_text() == (dask / "criteria.csv").read_text()
