@@ -15,6 +15,7 @@ Measures, each the median of --repeat runs on this machine:
 
 import argparse
 import csv
+import shutil
 import statistics
 import subprocess
 import sys
@@ -45,14 +46,22 @@ def main() -> int:
     if not COSIM.is_file():
         raise SystemExit("build first: cargo build --release -p master --bin cosim")
     tmp = Path(tempfile.mkdtemp(prefix="bench-evaluate-"))
+    try:
+        return measure(a.repeat, tmp)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
+def measure(repeat: int, tmp: Path) -> int:
+    """The timings, each the median of `repeat` runs, with the scratch files in `tmp`."""
     fmu = REPO / "target/fmu"
     out = lambda name: str(tmp / name)
 
     def run(duration):
         return timed([str(COSIM), "run", "--plant", str(fmu / "IsolatedStructure.fmu"), "--controller",
                       str(fmu / "MRDamperController.fmu"), "--duration", str(duration), "--out", out("run.csv")])
-    r1, r60 = median_of(a.repeat, lambda: run(1)), median_of(a.repeat, lambda: run(60))
-    print(f"cosim run, lab model: 1 s of motion {r1:.3f} s, 60 s {r60:.3f} s (median of {a.repeat})")
+    r1, r60 = median_of(repeat, lambda: run(1)), median_of(repeat, lambda: run(60))
+    print(f"cosim run, lab model: 1 s of motion {r1:.3f} s, 60 s {r60:.3f} s (median of {repeat})")
 
     # synthetic records: 20 of 0.2 s and 20 of 20 s at 0.01 s
     steps = {}
@@ -71,8 +80,8 @@ def main() -> int:
                       "--threads", str(threads), "--out", str(o), *extra])
     cases = 9
     runs_syn = 20 * cases
-    ts = median_of(a.repeat, lambda: ev(tmp / "short", 1, "s", "--unit", "g", "--time-scale", "1"))
-    tl = median_of(a.repeat, lambda: ev(tmp / "long", 1, "l", "--unit", "g", "--time-scale", "1"))
+    ts = median_of(repeat, lambda: ev(tmp / "short", 1, "s", "--unit", "g", "--time-scale", "1"))
+    tl = median_of(repeat, lambda: ev(tmp / "long", 1, "l", "--unit", "g", "--time-scale", "1"))
     per_step = (tl - ts) / (runs_syn * (steps["long"] - steps["short"]))
     fixed = (ts - runs_syn * steps["short"] * per_step) / runs_syn
     print(f"evaluation run (benchmark, 1 thread): per step {per_step * 1e6:.2f} us, fixed cost "
@@ -83,13 +92,13 @@ def main() -> int:
     runs = len(index) * cases
     rows = []
     for threads in (1, 2):
-        t = median_of(a.repeat, lambda: ev("fema-p695-far-field", threads, f"ff{threads}"))
+        t = median_of(repeat, lambda: ev("fema-p695-far-field", threads, f"ff{threads}"))
         rows.append((f"{threads} thread{'s' if threads > 1 else ''}", threads, t))
     def dask():
         o = tmp / f"dask-{time.perf_counter_ns()}"
         return timed([sys.executable, str(REPO / "scripts/dask_evaluate.py"), "--workers", "2", "--",
                       "--benchmark", "dyke1996", "--records", "fema-p695-far-field", "--out", str(o)])
-    rows.append(("Dask LocalCluster, 2 workers", 2, median_of(a.repeat, dask)))
+    rows.append(("Dask LocalCluster, 2 workers", 2, median_of(repeat, dask)))
     bare = runs * mean_steps * per_step
     print(f"\nFEMA P695 far-field, dyke1996: {runs} runs of {mean_steps:.0f} steps on average; "
           f"bare closed loop {bare:.1f} core-s")
