@@ -13,10 +13,11 @@
 use fmi2_export::types::*;
 use mr_damper_controller::*;
 use semiactive::damper::Damper;
+use semiactive::design_model::force_input;
 use semiactive::design_model::state_matrix;
 use semiactive::plant::{IsolatedPlant, PlantConfig, PlantInputs, PlantOutputs};
 use semiactive::prediction::StatePredictor;
-use semiactive::sampling::{force_input, zero_order_hold};
+use semiactive::sampling::zero_order_hold;
 use semiactive::structure::StructureFile;
 
 #[global_allocator]

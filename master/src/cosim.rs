@@ -577,12 +577,12 @@ impl Record {
 
 /// What a [`ClosedLoop::run`] recorded and, if it stopped early, why.
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Outcome {
+pub struct RunOutcome {
     pub record: Record,
     pub failure: Option<String>,
 }
 
-impl Outcome {
+impl RunOutcome {
     /// The record of a run that went to the end, the failure of one that did not.
     pub fn complete(self) -> Result<Record, String> {
         match self.failure {
@@ -641,8 +641,8 @@ impl ClosedLoop {
 
     /// Run from t = 0 over the samples of `ag` (step h), recording `plant_rec` and `ctrl_rec`
     /// (output names) at every `decimation`-th communication point. A failure during the run
-    /// (any FMU status worse than warning) keeps the rows recorded up to it in the [`Outcome`]
-    /// ([`Outcome::complete`] turns it into an error); `Err` only for a failure before the first
+    /// (any FMU status worse than warning) keeps the rows recorded up to it in the [`RunOutcome`]
+    /// ([`RunOutcome::complete`] turns it into an error); `Err` only for a failure before the first
     /// step (a variable that does not exist, a failed initialization). The FMUs are terminated
     /// and freed however the run ends.
     pub fn run<S: AsRef<str>>(
@@ -652,7 +652,7 @@ impl ClosedLoop {
         plant_rec: &[S],
         ctrl_rec: &[S],
         decimation: usize,
-    ) -> Result<Outcome, String> {
+    ) -> Result<RunOutcome, String> {
         let mut rec = Record::new(plant_rec, ctrl_rec);
         let err = self.run_each(
             ag.iter().copied(),
@@ -665,7 +665,7 @@ impl ClosedLoop {
                 Ok(())
             },
         )?;
-        Ok(Outcome {
+        Ok(RunOutcome {
             record: rec,
             failure: err,
         })

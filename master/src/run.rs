@@ -2,7 +2,8 @@
 //! recorded variables, written as CSV (header row) and a JSON summary next to it.
 
 use crate::cosim::{
-    parse_connection, standard_connections, ClosedLoop, Connection, Fmu, Outcome, TimeGrid, Value,
+    parse_connection, standard_connections, ClosedLoop, Connection, Fmu, RunOutcome, TimeGrid,
+    Value,
 };
 use crate::motion::Motion;
 use crate::report;
@@ -99,7 +100,7 @@ pub fn run(opts: &RunOptions, m: &Motion, h: f64) -> Result<(), String> {
     lp.progress = Some(pb.clone());
     lp.time_grid = opts.time_grid;
     let t0 = std::time::Instant::now();
-    let Outcome {
+    let RunOutcome {
         record: rec,
         failure: err,
     } = lp.run(&m.ag, h, &pr, &cr, opts.decimation)?;

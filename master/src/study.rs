@@ -2,7 +2,7 @@
 //! parameters and connections, and the metrics of every case with their ratio to case (b).
 
 use crate::cases::{recorded, Case, CaseSetup};
-use crate::cosim::{standard_connections, ClosedLoop, Fmu, Outcome, Record, TimeGrid, Value};
+use crate::cosim::{standard_connections, ClosedLoop, Fmu, Record, RunOutcome, TimeGrid, Value};
 use crate::metrics::Metrics;
 use crate::report;
 use crate::runner::available_threads;
@@ -174,7 +174,7 @@ pub fn run_setup_keeping_partial(
                 .map(move |w| format!("{i}: {w}"))
         })
         .collect();
-    let Outcome { record, failure } = run.map_err(|e| format!("case {name}: {e}"))?;
+    let RunOutcome { record, failure } = run.map_err(|e| format!("case {name}: {e}"))?;
     let metrics = Metrics::from_record(&record, cfg.stories);
     Ok(CaseOutcome {
         record,

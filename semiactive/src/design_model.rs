@@ -7,7 +7,7 @@
 
 use crate::params::InvalidParameter;
 use crate::structure::ShearBuilding;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use std::fmt;
 
 /// A_p of a (validated) design model (2N x 2N).
@@ -25,6 +25,22 @@ pub fn state_matrix(building: &ShearBuilding) -> DMatrix<f64> {
         }
     }
     a_p
+}
+
+/// b (2N) of the design model's damper force input: the force acts on floor 1 with G = -1
+/// (x_p' = A x_p + b f).
+pub fn force_input(building: &ShearBuilding) -> DVector<f64> {
+    let n = building.stories();
+    let mut b = DVector::zeros(2 * n);
+    b[n] = -1.0 / building.m[0];
+    b
+}
+
+/// e (2N) of the design model's ground acceleration input: every floor's -m_i ag, so -1 in each
+/// velocity row (x_p' = A x_p + b f + e ag; the influence vector).
+pub fn ground_input(building: &ShearBuilding) -> DVector<f64> {
+    let n = building.stories();
+    DVector::from_fn(2 * n, |i, _| if i < n { 0.0 } else { -1.0 })
 }
 
 /// Errors of the designs: invalid parameters, unstable design model, gamma too small, an

@@ -68,11 +68,10 @@
 //!   conditioned, yet close enough to keep the H-infinity character), `gamma` = 0 (automatic),
 //!   `epsRel` = 1e-6 (see above).
 
-use crate::design_model::{state_matrix, DesignError};
+use crate::design_model::{ground_input, state_matrix, DesignError};
 use crate::linalg::{self, hinf_norm, solve_riccati, NormResult, RiccatiSolution};
 use crate::math;
 use crate::params::{non_negative, positive, InvalidParameter};
-use crate::sampling::ground_input;
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::PI;

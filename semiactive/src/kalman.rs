@@ -45,10 +45,10 @@
 //! version's form and the h -> 0 limit of the sampled one (M / h -> L); it stays as a reference.
 
 use crate::choice::selector;
-use crate::design_model::{state_matrix, DesignError};
+use crate::design_model::{force_input, ground_input, state_matrix, DesignError};
 use crate::linalg::{balance, solve_discrete_riccati, solve_riccati, RiccatiSolution};
 use crate::params::{non_negative, positive, InvalidParameter};
-use crate::sampling::{force_input, ground_input, same_step, saved_state, zero_order_hold};
+use crate::sampling::{same_step, saved_state, zero_order_hold};
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 

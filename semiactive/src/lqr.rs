@@ -37,10 +37,9 @@
 //! With rForce = 1e-3 the LQR force along the same uncontrolled response is about 4 N RMS / 14 N
 //! peak (4-story), within the damper's range.
 
-use crate::design_model::{state_matrix, DesignError};
+use crate::design_model::{force_input, state_matrix, DesignError};
 use crate::linalg::{self, solve_riccati, RiccatiSolution};
 use crate::params::{non_negative, positive, InvalidParameter};
-use crate::sampling::force_input;
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 

@@ -7,8 +7,8 @@
 //! choices.
 
 use crate::choice::selector;
-use crate::design_model::state_matrix;
-use crate::sampling::{force_input, ground_input, same_step, saved_state, zero_order_hold};
+use crate::design_model::{force_input, ground_input, state_matrix};
+use crate::sampling::{same_step, saved_state, zero_order_hold};
 use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
 

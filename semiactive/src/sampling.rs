@@ -4,21 +4,11 @@
 //! Phi and gamma bit for bit.
 //!
 //! ```text
-//! x_p' = A x_p + b f + e ag       (A: crate::design_model::state_matrix)
+//! x_p' = A x_p + b f + e ag       (crate::design_model: state_matrix, force_input, ground_input)
 //! x_(k+1) = Phi x_k + gamma f_k,  Phi = exp(A h),  gamma = int_0^h exp(A s) ds b
 //! ```
 
-use crate::structure::ShearBuilding;
 use nalgebra::{DMatrix, DVector};
-
-/// b (2N) of the design model's damper force input: the force acts on floor 1 with G = -1
-/// (x_p' = A x_p + b f).
-pub fn force_input(building: &ShearBuilding) -> DVector<f64> {
-    let n = building.stories();
-    let mut b = DVector::zeros(2 * n);
-    b[n] = -1.0 / building.m[0];
-    b
-}
 
 /// The model x' = A x + b f sampled over `h` with f held (zero-order hold): Phi = exp(A h),
 /// gamma = int_0^h exp(A s) ds b, from one exponential of [[A, b], [0, 0]] h (allocates).
@@ -31,13 +21,6 @@ pub fn zero_order_hold(a: &DMatrix<f64>, b: &DVector<f64>, h: f64) -> (DMatrix<f
     let phi = zoh.view((0, 0), (nx, nx)).into_owned();
     let gamma = zoh.view((0, nx), (nx, 1)).column(0).into_owned();
     (phi, gamma)
-}
-
-/// e (2N) of the design model's ground acceleration input: every floor's -m_i ag, so -1 in each
-/// velocity row (x_p' = A x_p + b f + e ag; the influence vector).
-pub fn ground_input(building: &ShearBuilding) -> DVector<f64> {
-    let n = building.stories();
-    DVector::from_fn(2 * n, |i, _| if i < n { 0.0 } else { -1.0 })
 }
 
 /// Relative difference below which two step sizes share one sampled design: masters that count

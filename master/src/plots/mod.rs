@@ -90,8 +90,7 @@ pub fn write_study_plots(
     if let (Some(d), Some(b)) = (find(Case::D), find(Case::B)) {
         emit(FIG12, &|p| fig12::fig12(p, motion_name, n, &d, &b))?;
     }
-    let present = results;
-    if !present.is_empty() {
+    if !results.is_empty() {
         emit(FIG13, &|p| {
             fig13::fig13(
                 p,
@@ -99,7 +98,7 @@ pub fn write_study_plots(
                 "(a)-(d): the paper's Fig. 13 cases (strong colours); the other cases lighter",
                 motion_name,
                 n,
-                present,
+                results,
             )
         })?;
     }
