@@ -17,60 +17,67 @@
 //! estimator model b, e, C, d, R, the covariance P and gain L) with one exact estimator step of
 //! length h from a seeded x_hat and input u = [f; y] (tests/python/test_kalman.py).
 
-use nalgebra::{DMatrix, DVector};
+use clap::Parser;
+use nalgebra::DMatrix;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use semiactive::hinf::{DesiredDamping, HinfDesign, HinfWeights};
 use semiactive::kalman::{KalmanDesign, KalmanNoise, Sensors};
-use semiactive::lqr::{LqrDesign, LqrWeights};
+use semiactive::lqr::{self, LqrDesign, LqrWeights};
 use semiactive::structure::{ShearBuilding, StructureFile};
-use std::fmt::Write;
+use serde_json::json;
 use std::process::ExitCode;
 
-fn num(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v:?}")
-    } else {
-        "null".into()
-    }
+/// A matrix as an array of rows (a non-finite entry becomes null, as serde_json writes it).
+fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
+    m.row_iter().map(|r| r.iter().copied().collect()).collect()
 }
 
-fn vec_json(v: &[f64]) -> String {
-    let items: Vec<String> = v.iter().map(|&x| num(x)).collect();
-    format!("[{}]", items.join(", "))
-}
-
-fn mat_json(m: &DMatrix<f64>) -> String {
-    let rows: Vec<String> = (0..m.nrows())
-        .map(|i| vec_json(&m.row(i).iter().copied().collect::<Vec<_>>()))
-        .collect();
-    format!("[{}]", rows.join(",\n    "))
-}
-
-fn dvec_json(v: &DVector<f64>) -> String {
-    vec_json(v.as_slice())
-}
-
+/// The weights' defaults are the library's (HinfWeights, lqr::DEFAULT_*, KalmanNoise).
+#[derive(Parser)]
+#[command(name = "hinf_design", allow_negative_numbers = true)]
 struct Args {
+    /// Structure file (TOML); without it the built-in four-story lab model
+    #[arg(long)]
     structure: Option<String>,
-    hinf: HinfWeights,
-    /// `--q-accel`, `--q-drift`, `--q-vel`: one value for every floor, or one per floor
-    /// (comma separated); expanded to the structure's N in `run`.
+    #[arg(long, default_value_t = HinfWeights::default().rho)]
+    rho: f64,
+    #[arg(long, default_value_t = HinfWeights::default().m0)]
+    m0: f64,
+    /// Cutoff of W1 [Hz]
+    #[arg(long, default_value_t = HinfWeights::default().wc_hz)]
+    wc: f64,
+    #[arg(long, default_value_t = HinfWeights::default().gamma_factor)]
+    gamma_factor: f64,
+    #[arg(long, default_value_t = HinfWeights::default().gamma)]
+    gamma: f64,
+    #[arg(long, default_value_t = HinfWeights::default().eps_rel)]
+    eps_rel: f64,
+    /// LQR state weights: one value for every floor, or one per floor (comma separated)
+    #[arg(long, value_delimiter = ',', default_values_t = [lqr::DEFAULT_Q_ACCEL])]
     q_accel: Vec<f64>,
+    #[arg(long, value_delimiter = ',', default_values_t = [lqr::DEFAULT_Q_DRIFT])]
     q_drift: Vec<f64>,
+    #[arg(long, value_delimiter = ',', default_values_t = [lqr::DEFAULT_Q_VEL])]
     q_vel: Vec<f64>,
+    #[arg(long, default_value_t = lqr::DEFAULT_R_FORCE)]
     r_force: f64,
-    kalman: KalmanNoise,
+    #[arg(long = "kf-q", default_value_t = KalmanNoise::default().q)]
+    kf_q: f64,
+    #[arg(long = "kf-ra", default_value_t = KalmanNoise::default().r_accel)]
+    kf_ra: f64,
+    #[arg(long = "kf-rx", default_value_t = KalmanNoise::default().r_disp)]
+    kf_rx: f64,
+    #[arg(long = "kf-qf", default_value_t = KalmanNoise::default().q_force)]
+    kf_qf: f64,
+    /// Seeded random generalized states evaluated by the laws
+    #[arg(long, default_value_t = 8)]
     samples: usize,
+    #[arg(long, default_value_t = 1)]
     seed: u64,
+    /// Step of the weighting-filter and estimator samples [s]
+    #[arg(long, default_value_t = 1e-3)]
     h: f64,
-}
-
-/// "1" or "0,0,1": one value, or one per floor.
-fn floats(v: &str) -> Result<Vec<f64>, String> {
-    v.split(',')
-        .map(|x| x.trim().parse::<f64>().map_err(|e| format!("{v}: {e}")))
-        .collect()
 }
 
 /// One value for every one of `n` floors, or exactly `n` values.
@@ -84,66 +91,22 @@ fn per_floor(name: &str, v: &[f64], n: usize) -> Result<Vec<f64>, String> {
     }
 }
 
-fn parse_args() -> Result<Args, String> {
-    let mut a = Args {
-        structure: None,
-        hinf: HinfWeights::default(),
-        q_accel: vec![semiactive::lqr::DEFAULT_Q_ACCEL],
-        q_drift: vec![semiactive::lqr::DEFAULT_Q_DRIFT],
-        q_vel: vec![semiactive::lqr::DEFAULT_Q_VEL],
-        r_force: semiactive::lqr::DEFAULT_R_FORCE,
-        kalman: KalmanNoise::default(),
-        samples: 8,
-        seed: 1,
-        h: 1e-3,
-    };
-    let mut it = std::env::args().skip(1);
-    while let Some(flag) = it.next() {
-        let mut value = || it.next().ok_or_else(|| format!("{flag} needs a value"));
-        let mut float = || -> Result<f64, String> {
-            let v = value()?;
-            v.parse::<f64>().map_err(|e| format!("{flag} {v}: {e}"))
-        };
-        match flag.as_str() {
-            "--structure" => a.structure = Some(value()?),
-            "--rho" => a.hinf.rho = float()?,
-            "--m0" => a.hinf.m0 = float()?,
-            "--wc" => a.hinf.wc_hz = float()?,
-            "--gamma-factor" => a.hinf.gamma_factor = float()?,
-            "--gamma" => a.hinf.gamma = float()?,
-            "--eps-rel" => a.hinf.eps_rel = float()?,
-            "--q-accel" => a.q_accel = floats(&value()?)?,
-            "--q-drift" => a.q_drift = floats(&value()?)?,
-            "--q-vel" => a.q_vel = floats(&value()?)?,
-            "--r-force" => a.r_force = float()?,
-            "--h" => a.h = float()?,
-            "--kf-q" => a.kalman.q = float()?,
-            "--kf-ra" => a.kalman.r_accel = float()?,
-            "--kf-rx" => a.kalman.r_disp = float()?,
-            "--kf-qf" => a.kalman.q_force = float()?,
-            "--samples" => {
-                let v = value()?;
-                a.samples = v.parse().map_err(|e| format!("--samples {v}: {e}"))?
-            }
-            "--seed" => {
-                let v = value()?;
-                a.seed = v.parse().map_err(|e| format!("--seed {v}: {e}"))?
-            }
-            "--help" | "-h" => {
-                return Err("usage: hinf_design [--structure FILE.toml] [--rho R] [--m0 M] [--wc HZ] \
-                            [--gamma-factor F] [--gamma G] [--eps-rel E] [--q-accel Q|Q1,..,QN] [--q-drift Q|..] \
-                            [--q-vel Q|..] [--r-force R] [--samples K] [--seed S] [--h H] \
-                            [--kf-q Q] [--kf-ra R] [--kf-rx R]"
-                    .into())
-            }
-            other => return Err(format!("unknown argument {other} (try --help)")),
-        }
-    }
-    Ok(a)
-}
-
 fn run() -> Result<String, String> {
-    let args = parse_args()?;
+    let args = Args::parse();
+    let hinf = HinfWeights {
+        rho: args.rho,
+        m0: args.m0,
+        wc_hz: args.wc,
+        gamma_factor: args.gamma_factor,
+        gamma: args.gamma,
+        eps_rel: args.eps_rel,
+    };
+    let noise = KalmanNoise {
+        q: args.kf_q,
+        r_accel: args.kf_ra,
+        r_disp: args.kf_rx,
+        q_force: args.kf_qf,
+    };
     let (name, building): (String, ShearBuilding) = match &args.structure {
         None => (
             "four_story_lab (built-in)".into(),
@@ -155,7 +118,7 @@ fn run() -> Result<String, String> {
             (f.name.clone(), f.building().map_err(|e| e.to_string())?)
         }
     };
-    let d = HinfDesign::new(&building, &args.hinf).map_err(|e| e.to_string())?;
+    let d = HinfDesign::new(&building, &hinf).map_err(|e| e.to_string())?;
     let n_floors = building.stories();
     let weights = LqrWeights {
         q_accel: per_floor("--q-accel", &args.q_accel, n_floors)?,
@@ -190,83 +153,44 @@ fn run() -> Result<String, String> {
         states.push(xs);
     }
 
-    let mut o = String::new();
-    let w = &mut o;
-    let _ = writeln!(w, "{{");
-    let _ = writeln!(w, "  \"structure\": \"{name}\",");
-    let _ = writeln!(
-        w,
-        "  \"m\": {}, \"k\": {}, \"c\": {},",
-        vec_json(&building.m),
-        vec_json(&building.k),
-        vec_json(&building.c)
-    );
     let hw = &d.weights;
-    let _ = writeln!(
-        w,
-        "  \"weights\": {{\"rho\": {}, \"m0\": {}, \"wc_hz\": {}, \"gamma_factor\": {}, \"gamma\": {}, \"eps_rel\": {}}},",
-        num(hw.rho), num(hw.m0), num(hw.wc_hz), num(hw.gamma_factor), num(hw.gamma), num(hw.eps_rel)
-    );
-    let _ = writeln!(
-        w,
-        "  \"stories\": {n}, \"filter_states\": {nw}, \"states\": {},",
-        p.states()
-    );
-    let _ = writeln!(
-        w,
-        "  \"weighted_floors\": [{}],",
-        p.weighted_floors
-            .iter()
-            .map(|f| f.to_string())
-            .collect::<Vec<_>>()
-            .join(", ")
-    );
-    let _ = writeln!(w, "  \"wc_rad_s\": {},", num(p.wc_rad_s));
-    let _ = writeln!(w, "  \"A\": {},", mat_json(&p.a));
-    let _ = writeln!(w, "  \"b1\": {},", dvec_json(&p.b1));
-    let _ = writeln!(w, "  \"C11\": {},", mat_json(&p.c11));
-    let _ = writeln!(w, "  \"Cp\": {},", mat_json(&p.c_p));
-    let _ = writeln!(w, "  \"eps\": {},", num(d.eps));
-    let _ = writeln!(w, "  \"gamma_min\": {},", num(d.gamma_min));
-    let _ = writeln!(
-        w,
-        "  \"norm\": {{\"lower\": {}, \"upper\": {}, \"peak_frequency_rad_s\": {}, \"iterations\": {}}},",
-        num(d.norm.lower), num(d.norm.upper), num(d.norm.peak_frequency), d.norm.iterations
-    );
-    let _ = writeln!(w, "  \"gamma\": {},", num(d.gamma));
-    let _ = writeln!(w, "  \"P\": {},", mat_json(&d.p));
     let r = &d.riccati;
-    let _ = writeln!(
-        w,
-        "  \"riccati\": {{\"residual\": {}, \"residual_normalized\": {}, \"residual_sign\": {}, \"sign_iterations\": {}, \"newton_steps\": {}}},",
-        num(r.residual), num(r.residual_normalized), num(r.residual_sign), r.sign_iterations, r.newton_steps
-    );
     let lw = &lqr.weights;
-    let _ = writeln!(
-        w,
-        "  \"lqr\": {{\"q_accel\": {}, \"q_drift\": {}, \"q_vel\": {}, \"r_force\": {},",
-        vec_json(&lw.q_accel),
-        vec_json(&lw.q_drift),
-        vec_json(&lw.q_vel),
-        num(lw.r_force)
-    );
-    let _ = writeln!(w, "    \"A\": {},", mat_json(&lqr.a));
-    let _ = writeln!(w, "    \"B\": {},", dvec_json(&lqr.b));
-    let _ = writeln!(w, "    \"Q\": {},", mat_json(&lqr.q));
-    let _ = writeln!(w, "    \"S\": {},", dvec_json(&lqr.s));
-    let _ = writeln!(w, "    \"R\": {},", num(lqr.r));
-    let _ = writeln!(w, "    \"X\": {},", mat_json(&lqr.x));
-    let _ = writeln!(w, "    \"K\": {},", dvec_json(&lqr.k));
     let lr = &lqr.riccati;
-    let _ = writeln!(
-        w,
-        "    \"residual\": {}, \"sign_iterations\": {}, \"newton_steps\": {}}},",
-        num(lqr.residual),
-        lr.sign_iterations,
-        lr.newton_steps
-    );
-    let kf =
-        KalmanDesign::new(&building, &Sensors::full(n), &args.kalman).map_err(|e| e.to_string())?;
+    let mut out = json!({
+        "structure": name,
+        "m": building.m, "k": building.k, "c": building.c,
+        "weights": {
+            "rho": hw.rho, "m0": hw.m0, "wc_hz": hw.wc_hz,
+            "gamma_factor": hw.gamma_factor, "gamma": hw.gamma, "eps_rel": hw.eps_rel,
+        },
+        "stories": n, "filter_states": nw, "states": p.states(),
+        "weighted_floors": p.weighted_floors,
+        "wc_rad_s": p.wc_rad_s,
+        "A": rows(&p.a), "b1": p.b1.as_slice(), "C11": rows(&p.c11), "Cp": rows(&p.c_p),
+        "eps": d.eps,
+        "gamma_min": d.gamma_min,
+        "norm": {
+            "lower": d.norm.lower, "upper": d.norm.upper,
+            "peak_frequency_rad_s": d.norm.peak_frequency, "iterations": d.norm.iterations,
+        },
+        "gamma": d.gamma,
+        "P": rows(&d.p),
+        "riccati": {
+            "residual": r.residual, "residual_normalized": r.residual_normalized,
+            "residual_sign": r.residual_sign, "sign_iterations": r.sign_iterations,
+            "newton_steps": r.newton_steps,
+        },
+        "lqr": {
+            "q_accel": lw.q_accel, "q_drift": lw.q_drift, "q_vel": lw.q_vel,
+            "r_force": lw.r_force,
+            "A": rows(&lqr.a), "B": lqr.b.as_slice(), "Q": rows(&lqr.q), "S": lqr.s.as_slice(),
+            "R": lqr.r, "X": rows(&lqr.x), "K": lqr.k.as_slice(),
+            "residual": lqr.residual, "sign_iterations": lr.sign_iterations,
+            "newton_steps": lr.newton_steps,
+        },
+    });
+    let kf = KalmanDesign::new(&building, &Sensors::full(n), &noise).map_err(|e| e.to_string())?;
     let mut estimator = kf.estimator();
     let x_hat: Vec<f64> = (0..2 * n)
         .map(|j| if j < n { 1e-2 } else { 1e-1 } * rng.gen_range(-1.0..1.0))
@@ -283,31 +207,6 @@ fn run() -> Result<String, String> {
     let mut u = vec![f];
     u.extend_from_slice(&a);
     u.push(x1);
-    let _ = writeln!(
-        w,
-        "  \"kalman\": {{\"q\": {}, \"q_force\": {}, \"r\": {},",
-        num(kf.noise.q),
-        num(kf.noise.q_force),
-        dvec_json(&kf.r)
-    );
-    let _ = writeln!(w, "    \"b\": {},", dvec_json(&kf.b));
-    let _ = writeln!(w, "    \"e\": {},", dvec_json(&kf.e));
-    let _ = writeln!(w, "    \"C\": {},", mat_json(&kf.c));
-    let _ = writeln!(w, "    \"d\": {},", dvec_json(&kf.d));
-    let _ = writeln!(w, "    \"P\": {},", mat_json(&kf.p));
-    let _ = writeln!(w, "    \"L\": {},", mat_json(&kf.l));
-    let _ = writeln!(
-        w,
-        "    \"residual_normalized\": {},",
-        num(kf.riccati.residual_normalized)
-    );
-    let _ = writeln!(
-        w,
-        "    \"step\": {{\"x_hat\": {}, \"u\": {}, \"x_hat_next\": {}}},",
-        vec_json(&x_hat),
-        vec_json(&u),
-        vec_json(estimator.estimate())
-    );
     // The sampled-data filter the controller runs (SPEC 7), and one current-estimator sample:
     // x(k|k) from the prediction x_hat and the measurements u, then x(k+1|k).
     let sd = kf.sampled(args.h).map_err(|e| e.to_string())?;
@@ -318,56 +217,43 @@ fn run() -> Result<String, String> {
     current.measure(f, &a, &x);
     let corrected = current.estimate().to_vec();
     current.predict(f);
-    let _ = writeln!(w, "    \"sampled\": {{\"h\": {},", num(sd.h));
-    let _ = writeln!(w, "      \"Phi\": {},", mat_json(&sd.phi));
-    let _ = writeln!(w, "      \"gamma\": {},", dvec_json(&sd.gamma));
-    let _ = writeln!(w, "      \"Qd\": {},", mat_json(&sd.qd));
-    let _ = writeln!(w, "      \"Rd\": {},", dvec_json(&sd.rd));
-    let _ = writeln!(w, "      \"P\": {},", mat_json(&sd.p));
-    let _ = writeln!(w, "      \"M\": {},", mat_json(&sd.m));
-    let _ = writeln!(
-        w,
-        "      \"residual_normalized\": {}, \"doubling_steps\": {},",
-        num(sd.residual_normalized),
-        sd.doubling_steps
-    );
-    let _ = writeln!(
-        w,
-        "      \"step\": {{\"corrected\": {}, \"predicted\": {}}}}}}},",
-        vec_json(&corrected),
-        vec_json(current.estimate())
-    );
-    let _ = writeln!(w, "  \"h\": {},", num(filter.h));
-    let _ = writeln!(w, "  \"samples\": [");
-    for (i, xs) in states.iter().enumerate() {
-        let DesiredDamping { c_d, f_d } = law.desired_damping(xs);
-        let c_d2 = law
-            .desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..])
-            .c_d;
-        assert_eq!(c_d, c_d2);
-        let f_lqr = lqr_law.desired_force(&xs[..2 * n]);
-        let mut xw = xs[2 * n..].to_vec();
-        filter.step(&xs[..2 * n], &mut xw);
-        let _ = writeln!(
-            w,
-            "    {{\"x_s\": {}, \"c_d\": {}, \"f_d\": {}, \"f_lqr\": {}, \"x_w_next\": {}}}{}",
-            vec_json(xs),
-            num(c_d),
-            num(f_d),
-            num(f_lqr),
-            vec_json(&xw),
-            if i + 1 < states.len() { "," } else { "" }
-        );
-    }
-    let _ = writeln!(w, "  ]");
-    let _ = writeln!(w, "}}");
-    Ok(o)
+    out["kalman"] = json!({
+        "q": kf.noise.q, "q_force": kf.noise.q_force, "r": kf.r.as_slice(),
+        "b": kf.b.as_slice(), "e": kf.e.as_slice(), "C": rows(&kf.c), "d": kf.d.as_slice(),
+        "P": rows(&kf.p), "L": rows(&kf.l),
+        "residual_normalized": kf.riccati.residual_normalized,
+        "step": { "x_hat": x_hat, "u": u, "x_hat_next": estimator.estimate() },
+        "sampled": {
+            "h": sd.h,
+            "Phi": rows(&sd.phi), "gamma": sd.gamma.as_slice(), "Qd": rows(&sd.qd),
+            "Rd": sd.rd.as_slice(), "P": rows(&sd.p), "M": rows(&sd.m),
+            "residual_normalized": sd.residual_normalized, "doubling_steps": sd.doubling_steps,
+            "step": { "corrected": corrected, "predicted": current.estimate() },
+        },
+    });
+    out["h"] = json!(filter.h);
+    let samples: Vec<_> = states
+        .iter()
+        .map(|xs| {
+            let DesiredDamping { c_d, f_d } = law.desired_damping(xs);
+            let c_d2 = law
+                .desired_damping_parts(&xs[..n], &xs[n..2 * n], &xs[2 * n..])
+                .c_d;
+            assert_eq!(c_d, c_d2);
+            let f_lqr = lqr_law.desired_force(&xs[..2 * n]);
+            let mut xw = xs[2 * n..].to_vec();
+            filter.step(&xs[..2 * n], &mut xw);
+            json!({ "x_s": xs, "c_d": c_d, "f_d": f_d, "f_lqr": f_lqr, "x_w_next": xw })
+        })
+        .collect();
+    out["samples"] = json!(samples);
+    serde_json::to_string_pretty(&out).map_err(|e| e.to_string())
 }
 
 fn main() -> ExitCode {
     match run() {
         Ok(s) => {
-            print!("{s}");
+            println!("{s}");
             ExitCode::SUCCESS
         }
         Err(e) => {
