@@ -38,6 +38,7 @@ use semiactive::controller::ForceLaw;
 use semiactive::excitation::AccelUnit;
 use semiactive::kalman::Feedback;
 use semiactive::voltage::VoltageLaw;
+use serde_json::json;
 use std::path::{Path, PathBuf};
 
 /// A benchmark: the FMUs, every parameter its cases share, the ground motion and the cases.
@@ -232,37 +233,23 @@ pub fn format_agreement(table: &PublishedTable, agreement: &[Agreement]) -> Stri
 
 /// The agreement as a JSON object (summary.json's `published`): the citation, and per case each
 /// figure's computed and published value and error, with the row's mean and largest |error|.
-pub fn agreement_json(table: &PublishedTable, agreement: &[Agreement]) -> String {
-    let n = report::json_num;
-    let cases: Vec<String> = agreement
+pub fn agreement_json(table: &PublishedTable, agreement: &[Agreement]) -> serde_json::Value {
+    let cases: serde_json::Map<String, serde_json::Value> = agreement
         .iter()
         .map(|a| {
-            let entries: Vec<String> = a
-                .entries
-                .iter()
-                .map(|(name, c, p, e)| {
-                    format!(
-                        "\"{name}\": {{\"computed\": {}, \"published\": {}, \"error\": {}}}",
-                        n(*c),
-                        n(*p),
-                        n(*e)
-                    )
-                })
-                .collect();
-            format!(
-                "\"{}\": {{\"mean_abs_error\": {}, \"max_abs_error\": {}, {}}}",
-                a.case,
-                n(a.mean_abs_error()),
-                n(a.max_abs_error().0),
-                entries.join(", ")
-            )
+            let mut case = serde_json::Map::new();
+            case.insert("mean_abs_error".into(), json!(a.mean_abs_error()));
+            case.insert("max_abs_error".into(), json!(a.max_abs_error().0));
+            for (name, computed, published, error) in &a.entries {
+                case.insert(
+                    name.to_string(),
+                    json!({"computed": computed, "published": published, "error": error}),
+                );
+            }
+            (a.case.to_string(), serde_json::Value::Object(case))
         })
         .collect();
-    format!(
-        "{{\"citation\": \"{}\", \"cases\": {{{}}}}}",
-        table.citation,
-        cases.join(", ")
-    )
+    json!({"citation": table.citation, "cases": cases})
 }
 
 /// The base of every ratio.
@@ -688,29 +675,25 @@ pub fn write_benchmark(
         base,
         "ratio_to_uncontrolled",
     )?;
-    let text = |s: &str| format!("\"{}\"", s.replace('"', "'"));
-    let settings = vec![
-        ("benchmark".to_string(), text(bench.name)),
-        ("record".into(), text(bench.record)),
-        (
-            "pga".into(),
-            bench
-                .pga
-                .map_or_else(|| text("as recorded"), |p| format!("{p}")),
-        ),
-        ("pga_as_run".into(), format!("{}", motion.info.pga)),
-        ("time_scale".into(), format!("{}", bench.time_scale)),
-        ("step".into(), format!("{}", bench.h)),
-        ("elapsed_s".into(), format!("{elapsed}")),
-        (
-            "published".into(),
-            agreement_json(bench.published, &agreement),
-        ),
-    ];
+    let mut settings = serde_json::Map::new();
+    settings.insert("benchmark".into(), json!(bench.name));
+    settings.insert("record".into(), json!(bench.record));
+    settings.insert(
+        "pga".into(),
+        bench.pga.map_or_else(|| json!("as recorded"), |p| json!(p)),
+    );
+    settings.insert("pga_as_run".into(), json!(motion.info.pga));
+    settings.insert("time_scale".into(), json!(bench.time_scale));
+    settings.insert("step".into(), json!(bench.h));
+    settings.insert("elapsed_s".into(), json!(elapsed));
+    settings.insert(
+        "published".into(),
+        agreement_json(bench.published, &agreement),
+    );
     report::write_rows_json(
         &out.join("summary.json"),
         &motion.name,
-        &settings,
+        settings,
         &rows,
         base,
         "ratio_to_uncontrolled",

@@ -36,6 +36,7 @@ use semiactive::damper::joint::{
     characterize, BoucWenOutcome, Characterization, ModelOutcome, TestRecord, SATURATING_MARGIN,
 };
 use semiactive::damper::{BoucWenParams, DamperModel};
+use serde_json::{json, Map, Value as Json};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
@@ -192,8 +193,7 @@ pub fn fit(req: &FitRequest) -> Result<FitSummary, String> {
     summary.files.push(png);
     summary.elapsed_s = t0.elapsed().as_secs_f64();
     let json = req.out.join("report.json");
-    std::fs::write(&json, report_json(req, &summary))
-        .map_err(|e| format!("cannot write {}: {e}", json.display()))?;
+    crate::report::write_json(&json, &report_json(req, &summary))?;
     summary.files.push(json);
     Ok(summary)
 }
@@ -253,236 +253,182 @@ pub fn identifier_set(fit: &LuGreModelFit) -> Vec<(String, Value)> {
     .collect()
 }
 
-fn json_num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x}")
-    } else {
-        "null".into()
-    }
+fn error_json(e: &ForceError) -> Json {
+    json!({
+        "nrmse": e.nrmse, "rms_N": e.rms, "peak_error_N": e.peak, "peak_measured_N": e.peak_measured,
+    })
 }
 
-fn json_str(s: &str) -> String {
-    format!(
-        "\"{}\"",
-        s.replace('\\', "\\\\")
-            .replace('"', "\\\"")
-            .replace('\n', "\\n")
-    )
-}
-
-fn json_list(items: impl IntoIterator<Item = String>) -> String {
-    format!("[{}]", items.into_iter().collect::<Vec<_>>().join(", "))
-}
-
-fn error_json(e: &ForceError) -> String {
-    format!(
-        "{{\"nrmse\": {}, \"rms_N\": {}, \"peak_error_N\": {}, \"peak_measured_N\": {}}}",
-        json_num(e.nrmse),
-        json_num(e.rms),
-        json_num(e.peak),
-        json_num(e.peak_measured)
-    )
-}
-
-fn params_json(named: &[(&str, &str, f64)]) -> String {
-    let body: Vec<String> = named
+fn params_json(named: &[(&str, &str, f64)]) -> Json {
+    let params: Map<String, Json> = named
         .iter()
-        .map(|(n, u, v)| {
-            format!(
-                "{}: {{\"value\": {}, \"unit\": {}}}",
-                json_str(n),
-                json_num(*v),
-                json_str(u)
-            )
-        })
+        .map(|(n, u, v)| (n.to_string(), json!({"value": v, "unit": u})))
         .collect();
-    format!("{{{}}}", body.join(", "))
-}
-
-fn range_json(r: (f64, f64)) -> String {
-    format!("[{}, {}]", json_num(r.0), json_num(r.1))
+    Json::Object(params)
 }
 
 /// The coverage as JSON (SI units).
-pub fn coverage_json(c: &Coverage) -> String {
-    let levels = json_list(c.levels.iter().map(|l| {
-        format!(
-            "{{\"V\": {}, \"share\": {}}}",
-            json_num(l.volts),
-            json_num(l.share)
-        )
-    }));
-    let bins = json_list(c.bins.iter().map(|b| {
-        format!(
-            "{{\"V\": [{}, {}], \"command\": {}, \"filtered_u\": {}, \"u_held\": {}}}",
-            json_num(b.lo),
-            json_num(b.hi),
-            json_num(b.command),
-            json_num(b.filtered),
-            json_num(b.held)
-        )
-    }));
-    let unseen = json_list(
-        c.unseen_voltages()
-            .into_iter()
-            .map(|(a, b)| format!("[{}, {}]", json_num(a), json_num(b))),
-    );
-    format!(
-        "{{\"samples\": {}, \"duration_s\": {}, \"vMax_V\": {}, \"eta_per_s\": {}, \
-         \"voltage_range_V\": {}, \"largest_held_u_V\": {}, \"levels\": {levels}, \
-         \"few_levels\": {}, \"u_between_levels_share\": {}, \"u_held_between_levels_share\": {}, \
-         \"voltage_bins\": {bins}, \"unseen_held_voltages_V\": {unseen}, \
-         \"displacement_range_m\": {}, \"velocity_range_m_per_s\": {}, \"force_range_N\": {}, \
-         \"velocity_reversal_Hz\": {}}}",
-        c.samples,
-        json_num(c.duration_s),
-        json_num(c.v_max),
-        json_num(c.eta),
-        range_json(c.v_range),
-        json_num(c.held_max),
-        c.few_levels(),
-        json_num(c.u_between_levels),
-        json_num(c.u_held_between_levels),
-        range_json(c.x_range),
-        range_json(c.xd_range),
-        range_json(c.f_range),
-        json_num(c.reversal_hz)
-    )
+pub fn coverage_json(c: &Coverage) -> Json {
+    let levels: Vec<Json> = c
+        .levels
+        .iter()
+        .map(|l| json!({"V": l.volts, "share": l.share}))
+        .collect();
+    let bins: Vec<Json> = c
+        .bins
+        .iter()
+        .map(|b| {
+            json!({
+                "V": [b.lo, b.hi], "command": b.command, "filtered_u": b.filtered, "u_held": b.held,
+            })
+        })
+        .collect();
+    let unseen: Vec<[f64; 2]> = c
+        .unseen_voltages()
+        .into_iter()
+        .map(|(a, b)| [a, b])
+        .collect();
+    json!({
+        "samples": c.samples,
+        "duration_s": c.duration_s,
+        "vMax_V": c.v_max,
+        "eta_per_s": c.eta,
+        "voltage_range_V": [c.v_range.0, c.v_range.1],
+        "largest_held_u_V": c.held_max,
+        "levels": levels,
+        "few_levels": c.few_levels(),
+        "u_between_levels_share": c.u_between_levels,
+        "u_held_between_levels_share": c.u_held_between_levels,
+        "voltage_bins": bins,
+        "unseen_held_voltages_V": unseen,
+        "displacement_range_m": [c.x_range.0, c.x_range.1],
+        "velocity_range_m_per_s": [c.xd_range.0, c.xd_range.1],
+        "force_range_N": [c.f_range.0, c.f_range.1],
+        "velocity_reversal_Hz": c.reversal_hz,
+    })
 }
 
-/// A model's errors: over all records' fitted and test parts, and per record.
-fn outcome_json(m: &ModelOutcome, records: &[TestRecord]) -> String {
-    let per = json_list(m.judged.iter().enumerate().map(|(k, j)| {
-        let left = m
-            .left_out
-            .get(k)
-            .map_or_else(|| "null".to_string(), |l| error_json(&l.error));
-        format!(
-            "{{\"record\": {}, \"fit\": {}, \"test\": {}, \"left_out\": {left}}}",
-            json_str(&records[k].name),
-            error_json(&j.fit),
-            error_json(&j.test)
-        )
-    }));
-    format!(
-        "\"fit\": {}, \"test\": {}, \"held_out_nrmse\": {}, \"per_record\": {per}",
-        error_json(&m.pooled(records, false)),
-        error_json(&m.pooled(records, true)),
-        json_num(m.held_out_nrmse())
-    )
+/// A model's errors: over all records' fitted and test parts, and per record (entries of the
+/// model's object).
+fn outcome_json(m: &ModelOutcome, records: &[TestRecord]) -> Map<String, Json> {
+    let per: Vec<Json> = m
+        .judged
+        .iter()
+        .enumerate()
+        .map(|(k, j)| {
+            json!({
+                "record": records[k].name,
+                "fit": error_json(&j.fit),
+                "test": error_json(&j.test),
+                "left_out": m.left_out.get(k).map(|l| error_json(&l.error)),
+            })
+        })
+        .collect();
+    let mut o = Map::new();
+    o.insert("fit".into(), error_json(&m.pooled(records, false)));
+    o.insert("test".into(), error_json(&m.pooled(records, true)));
+    o.insert("held_out_nrmse".into(), json!(m.held_out_nrmse()));
+    o.insert("per_record".into(), json!(per));
+    o
 }
 
-fn bouc_wen_json(b: &BoucWenOutcome, records: &[TestRecord]) -> String {
+fn bouc_wen_json(b: &BoucWenOutcome, records: &[TestRecord]) -> Json {
     let f = &b.fit;
-    format!(
-        "{{\"form\": {}, \"converged\": {}, \"evaluations\": {}, \"fit_nrmse_at_fit_tolerance\": {}, \
-         \"start_nrmse\": {}, \"at_bounds\": {}, \"force_scale_of_start\": {}, \"offset_N\": {},\n    {},\n    \"parameters\": {}}}",
-        json_str(f.form.name()),
-        f.converged,
-        f.evaluations,
-        json_num(f.fit_nrmse),
-        json_list(f.start_nrmse.iter().map(|x| json_num(*x))),
-        json_list(f.at_bounds.iter().map(|n| json_str(n))),
-        json_num(f.force_scale),
-        json_num(-f.params.k1 * f.params.x0),
-        outcome_json(&b.model, records),
-        params_json(&bouc_wen_named(&f.params))
-    )
+    let mut o = Map::new();
+    o.insert("form".into(), json!(f.form.name()));
+    o.insert("converged".into(), json!(f.converged));
+    o.insert("evaluations".into(), json!(f.evaluations));
+    o.insert("fit_nrmse_at_fit_tolerance".into(), json!(f.fit_nrmse));
+    o.insert("start_nrmse".into(), json!(f.start_nrmse));
+    o.insert("at_bounds".into(), json!(f.at_bounds));
+    o.insert("force_scale_of_start".into(), json!(f.force_scale));
+    o.insert("offset_N".into(), json!(-f.params.k1 * f.params.x0));
+    o.extend(outcome_json(&b.model, records));
+    o.insert("parameters".into(), params_json(&bouc_wen_named(&f.params)));
+    Json::Object(o)
 }
 
-/// `report.json`: a fixed shape written by hand, like `report::write_summary_json`. SI units.
-fn report_json(req: &FitRequest, s: &FitSummary) -> String {
+/// `report.json`, SI units.
+fn report_json(req: &FitRequest, s: &FitSummary) -> Json {
     let o = &req.options;
-    let mut j = String::from("{\n");
-    let records = json_list(s.c.records.iter().map(|r| {
-        let rec = &r.record;
-        let c = Coverage::of(&[rec], s.c.v_max, s.c.coverage.eta);
-        format!(
-            "{{\"file\": {}, \"samples\": {}, \"fit_samples\": {}, \"test_samples\": {}, \
-             \"fit_part_s\": [{}, {}], \"test_part_s\": [{}, {}],\n     \"coverage\": {}}}",
-            json_str(&r.name),
-            rec.len(),
-            r.split,
-            rec.len() - r.split,
-            json_num(rec.t[0]),
-            json_num(rec.t[r.split - 1]),
-            json_num(rec.t[r.split]),
-            json_num(rec.t[rec.len() - 1]),
-            coverage_json(&c)
-        )
-    }));
-    let _ = writeln!(j, "  \"records\": {records},");
-    let _ = writeln!(j, "  \"vMax_V\": {},", json_num(s.c.v_max));
-    let _ = writeln!(
-        j,
-        "  \"options\": {{\"fit_fraction\": {}, \"starts\": {}, \"seed\": {}, \"search_iters\": {}, \
-         \"polish_iters\": {}, \"search_decimation\": {}, \"fit_n\": {}, \"relTol\": {}, \"absTol\": {}, \
-         \"voltage_forms\": {}, \"use_stroke_m\": {}, \"use_velocity_m_per_s\": {}}},",
-        json_num(o.fit_fraction),
-        o.starts,
-        o.seed,
-        o.search_iters,
-        o.polish_iters,
-        o.search_decimation,
-        o.fit_n,
-        json_num(o.rel_tol),
-        json_num(o.abs_tol),
-        json_list(req.forms.iter().map(|f| json_str(f.name()))),
-        s.use_stroke.map_or("null".into(), json_num),
-        s.use_velocity.map_or("null".into(), json_num)
+    let records: Vec<Json> =
+        s.c.records
+            .iter()
+            .map(|r| {
+                let rec = &r.record;
+                let c = Coverage::of(&[rec], s.c.v_max, s.c.coverage.eta);
+                json!({
+                    "file": r.name,
+                    "samples": rec.len(),
+                    "fit_samples": r.split,
+                    "test_samples": rec.len() - r.split,
+                    "fit_part_s": [rec.t[0], rec.t[r.split - 1]],
+                    "test_part_s": [rec.t[r.split], rec.t[rec.len() - 1]],
+                    "coverage": coverage_json(&c),
+                })
+            })
+            .collect();
+    let forms: Vec<&str> = req.forms.iter().map(|f| f.name()).collect();
+    let mut j = Map::new();
+    j.insert("records".into(), json!(records));
+    j.insert("vMax_V".into(), json!(s.c.v_max));
+    j.insert(
+        "options".into(),
+        json!({
+            "fit_fraction": o.fit_fraction,
+            "starts": o.starts,
+            "seed": o.seed,
+            "search_iters": o.search_iters,
+            "polish_iters": o.polish_iters,
+            "search_decimation": o.search_decimation,
+            "fit_n": o.fit_n,
+            "relTol": o.rel_tol,
+            "absTol": o.abs_tol,
+            "voltage_forms": forms,
+            "use_stroke_m": s.use_stroke,
+            "use_velocity_m_per_s": s.use_velocity,
+        }),
     );
-    let _ = writeln!(j, "  \"coverage\": {},", coverage_json(&s.c.coverage));
-    let _ = writeln!(
-        j,
-        "  \"warnings\": {},",
-        json_list(warnings(s).iter().map(|w| json_str(w)))
+    j.insert("coverage".into(), coverage_json(&s.c.coverage));
+    j.insert("warnings".into(), json!(warnings(s)));
+    j.insert(
+        "selected_form".into(),
+        json!(s.c.selected().fit.form.name()),
     );
-    let _ = writeln!(
-        j,
-        "  \"selected_form\": {}, \"selected_by\": {}, \"saturating_margin\": {},",
-        json_str(s.c.selected().fit.form.name()),
-        json_str(s.c.held_out_basis()),
-        json_num(SATURATING_MARGIN)
-    );
-    let _ = writeln!(
-        j,
-        "  \"bouc_wen\": {},",
-        bouc_wen_json(s.c.primary(), &s.c.records)
+    j.insert("selected_by".into(), json!(s.c.held_out_basis()));
+    j.insert("saturating_margin".into(), json!(SATURATING_MARGIN));
+    j.insert(
+        "bouc_wen".into(),
+        bouc_wen_json(s.c.primary(), &s.c.records),
     );
     let primary = s.c.primary().fit.form;
     for b in s.c.bouc_wen.iter().filter(|b| b.fit.form != primary) {
-        let _ = writeln!(
-            j,
-            "  \"bouc_wen_{}\": {},",
-            b.fit.form.name(),
-            bouc_wen_json(b, &s.c.records)
+        j.insert(
+            format!("bouc_wen_{}", b.fit.form.name()),
+            bouc_wen_json(b, &s.c.records),
         );
     }
     let lg = &s.c.lugre;
-    let _ = writeln!(
-        j,
-        "  \"lugre\": {{\"valid\": {}, \"fit_rms_residual_N\": {},\n    {},\n    \"parameters\": {}}},",
-        lg.valid,
-        json_num(lg.rms_residual),
-        outcome_json(&s.c.lugre_model, &s.c.records),
-        params_json(&lugre_named(&lg.params))
+    let mut lugre = Map::new();
+    lugre.insert("valid".into(), json!(lg.valid));
+    lugre.insert("fit_rms_residual_N".into(), json!(lg.rms_residual));
+    lugre.extend(outcome_json(&s.c.lugre_model, &s.c.records));
+    lugre.insert("parameters".into(), params_json(&lugre_named(&lg.params)));
+    j.insert("lugre".into(), Json::Object(lugre));
+    j.insert(
+        "published_bouc_wen".into(),
+        Json::Object(outcome_json(&s.c.published, &s.c.records)),
     );
-    let _ = writeln!(
-        j,
-        "  \"published_bouc_wen\": {{{}}},",
-        outcome_json(&s.c.published, &s.c.records)
-    );
-    let ident: Vec<String> = identifier_set(lg)
-        .iter()
+    let ident: Map<String, Json> = identifier_set(lg)
+        .into_iter()
         .map(|(n, v)| match v {
-            Value::Real(x) => format!("{}: {}", json_str(n), json_num(*x)),
+            Value::Real(x) => (n, json!(x)),
             _ => unreachable!("identifier values are Real"),
         })
         .collect();
-    let _ = writeln!(j, "  \"identifier_init\": {{{}}},", ident.join(", "));
-    let _ = writeln!(j, "  \"elapsed_s\": {}", json_num(s.elapsed_s));
-    j.push_str("}\n");
-    j
+    j.insert("identifier_init".into(), Json::Object(ident));
+    j.insert("elapsed_s".into(), json!(s.elapsed_s));
+    Json::Object(j)
 }
 
 /// "1.23 cm" for a length in m (the unit engineers read a damper stroke in).

@@ -6,6 +6,7 @@
 use crate::cases::Case;
 use crate::cosim::Record;
 use crate::metrics::Metrics;
+use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::io::Write;
 use std::path::Path;
@@ -229,19 +230,18 @@ pub fn write_rows_csv(
     std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-pub fn json_num(v: f64) -> String {
-    if v.is_finite() {
-        format!("{v}")
-    } else {
-        "null".into()
-    }
+/// `value` as pretty-printed JSON, ending in a newline. serde_json escapes every string (a record
+/// path may hold quotes or backslashes) and writes a non-finite number as null, as JSON has none.
+pub fn write_json(path: &Path, value: &Value) -> Result<(), String> {
+    let mut text = serde_json::to_string_pretty(value).map_err(|e| e.to_string())?;
+    text.push('\n');
+    std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
-/// JSON written by hand: a flat, fixed shape (serde_json would add a crate for 20 lines).
 pub fn write_summary_json(
     path: &Path,
     motion: &str,
-    extra: &[(String, String)],
+    extra: Map<String, Value>,
     results: &[(Case, Metrics)],
 ) -> Result<(), String> {
     let (rows, base) = study_rows(results);
@@ -255,48 +255,42 @@ pub fn write_summary_json(
     )
 }
 
-/// The summary of `rows`: `ground_motion`, the `extra` entries (values as JSON text), then
-/// `cases`: per row its key, label, `metrics` (SI) and `<ratio_name>` (to `base`, null where
-/// undefined).
+/// The summary of `rows`: `ground_motion`, the `extra` entries, then `cases`: per row its key,
+/// label, `metrics` (SI) and `<ratio_name>` (to `base`, null where undefined).
 pub fn write_rows_json(
     path: &Path,
     motion: &str,
-    extra: &[(String, String)],
+    extra: Map<String, Value>,
     rows: &[Row],
     base: Option<&Row>,
     ratio_name: &str,
 ) -> Result<(), String> {
-    let mut s = String::from("{\n");
-    let _ = writeln!(s, "  \"ground_motion\": \"{}\",", motion.replace('"', "'"));
-    for (k, v) in extra {
-        let _ = writeln!(s, "  \"{k}\": {v},");
-    }
-    s.push_str("  \"cases\": [\n");
-    for (i, r) in rows.iter().enumerate() {
-        let _ = writeln!(
-            s,
-            "    {{\"case\": \"{}\", \"label\": \"{}\",",
-            r.key, r.label
-        );
-        let body: Vec<String> = r
-            .figures
-            .iter()
-            .map(|(n, v)| format!("\"{n}\": {}", json_num(*v)))
-            .collect();
-        let _ = writeln!(s, "     \"metrics\": {{{}}},", body.join(", "));
-        let ratios: Vec<String> = r
-            .figures
-            .iter()
-            .map(|(n, v)| {
-                let x = r.ratio(base, n, *v);
-                format!("\"{n}\": {}", x.map_or("null".into(), json_num))
-            })
-            .collect();
-        let _ = write!(s, "     \"{ratio_name}\": {{{}}}}}", ratios.join(", "));
-        s.push_str(if i + 1 < rows.len() { ",\n" } else { "\n" });
-    }
-    s.push_str("  ]\n}\n");
-    std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    let cases: Vec<Value> = rows
+        .iter()
+        .map(|r| {
+            let metrics: Map<String, Value> = r
+                .figures
+                .iter()
+                .map(|(n, v)| (n.clone(), json!(v)))
+                .collect();
+            let ratios: Map<String, Value> = r
+                .figures
+                .iter()
+                .map(|(n, v)| (n.clone(), json!(r.ratio(base, n, *v))))
+                .collect();
+            let mut case = Map::new();
+            case.insert("case".into(), json!(r.key));
+            case.insert("label".into(), json!(r.label));
+            case.insert("metrics".into(), Value::Object(metrics));
+            case.insert(ratio_name.into(), Value::Object(ratios));
+            Value::Object(case)
+        })
+        .collect();
+    let mut summary = Map::new();
+    summary.insert("ground_motion".into(), json!(motion));
+    summary.extend(extra);
+    summary.insert("cases".into(), Value::Array(cases));
+    write_json(path, &Value::Object(summary))
 }
 
 /// A trajectory CSV: header row, then one row per kept communication point. Numbers are written
@@ -478,4 +472,40 @@ pub fn write_comparison_csv(
         }
     }
     std::fs::write(path, s).map_err(|e| format!("cannot write {}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A record's path goes into summary.json as it is (it may hold quotes and backslashes, as a
+    /// Windows path does), a figure without a value is null, and the keys stay in their order.
+    #[test]
+    fn a_summary_keeps_every_name_and_writes_no_nan() {
+        let dir = std::env::temp_dir().join(format!("cosim-report-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("summary.json");
+        let motion = r#"C:\records\"El Centro"\tab.csv"#;
+        let row = |key: &str, x: f64| Row {
+            key: key.into(),
+            label: format!("case \"{key}\""),
+            title: key.into(),
+            figures: vec![("peak_x1".into(), x), ("rms_a3".into(), f64::NAN)],
+        };
+        let rows = [row("b", 0.02), row("d", 0.01)];
+        let extra = Map::from_iter([("elapsed_s".to_string(), json!(1.5))]);
+        write_rows_json(&path, motion, extra, &rows, Some(&rows[0]), "ratio_to_b").unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        let doc: Value = serde_json::from_str(&text).unwrap();
+        let keys: Vec<&String> = doc.as_object().unwrap().keys().collect();
+        assert_eq!(keys, ["ground_motion", "elapsed_s", "cases"], "{text}");
+        assert_eq!(doc["ground_motion"], motion, "{text}");
+        let d = &doc["cases"][1];
+        assert_eq!(d["label"], "case \"d\"", "{text}");
+        assert_eq!(d["metrics"]["peak_x1"], 0.01, "{text}");
+        assert!(d["metrics"]["rms_a3"].is_null(), "{text}");
+        assert_eq!(d["ratio_to_b"]["peak_x1"], 0.5, "{text}");
+        assert!(d["ratio_to_b"]["rms_a3"].is_null(), "{text}");
+    }
 }

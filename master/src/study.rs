@@ -280,7 +280,7 @@ pub fn write_study_keeping_failures(
     report::write_summary_json(
         &out.join("summary.json"),
         motion_name,
-        &[("elapsed_s".into(), format!("{elapsed}"))],
+        serde_json::Map::from_iter([("elapsed_s".to_string(), serde_json::json!(elapsed))]),
         &ok,
     )?;
     let for_plots: Vec<_> = ok

@@ -17,6 +17,11 @@ fn tmp(name: &str) -> PathBuf {
     cli_support::tmp("fit", name)
 }
 
+fn read_json(path: &Path) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap();
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{}: {e}\n{text}", path.display()))
+}
+
 fn repo() -> PathBuf {
     project_data::repo_root()
 }
@@ -230,25 +235,23 @@ fn a_short_fit_writes_every_file_and_its_sets_run_in_the_fmus() {
     ] {
         assert!(err.contains(part), "{part}: {err}");
     }
-    let report = std::fs::read_to_string(out.join("report.json")).unwrap();
-    for key in [
-        "\"bouc_wen\"",
-        "\"lugre\"",
-        "\"test\"",
-        "\"nrmse\"",
-        "\"bw_eta\"",
-        "\"unit\": \"1/s\"",
-        "\"bw_kappa\"",
-        "\"unit\": \"1/V\"",
-        "\"bw_A\": {\"value\": 301, \"unit\": \"1\"}",
-        "\"coverage\"",
-        "\"few_levels\": true",
-        "\"unseen_held_voltages_V\": [[0.2, 1.8]]",
-        "\"selected_form\"",
-        "\"bouc_wen_saturating\"",
-    ] {
-        assert!(report.contains(key), "{key}: {report}");
+    let report = read_json(&out.join("report.json"));
+    // Both models with their errors on the held-out part, the parameters with their units.
+    for model in ["bouc_wen", "bouc_wen_saturating", "lugre"] {
+        let nrmse = report[model]["test"]["nrmse"].as_f64();
+        assert!(nrmse.is_some_and(|e| e > 0.0), "{model}: {report}");
     }
+    let bw = &report["bouc_wen"]["parameters"];
+    assert_eq!(bw["bw_eta"]["unit"], "1/s", "{bw}");
+    assert_eq!(bw["bw_kappa"]["unit"], "1/V", "{bw}");
+    assert_eq!(bw["bw_A"], serde_json::json!({"value": 301.0, "unit": "1"}));
+    let coverage = &report["coverage"];
+    assert_eq!(coverage["few_levels"], true, "{coverage}");
+    assert_eq!(
+        coverage["unseen_held_voltages_V"],
+        serde_json::json!([[0.2, 1.8]])
+    );
+    assert!(report["selected_form"].is_string(), "{report}");
     let bw = std::fs::read_to_string(out.join("bouc_wen.ssv")).unwrap();
     for name in [
         "damperModel",
@@ -338,13 +341,15 @@ fn two_records_with_their_own_columns_are_fitted_together() {
         "{stdout}"
     );
     assert!(stdout.contains("NRMSE left out"), "{stdout}");
-    let report = std::fs::read_to_string(Path::new(out).join("report.json")).unwrap();
+    let report = read_json(&Path::new(out).join("report.json"));
     // bouc_wen (the linear form) and lugre, each record left out once.
-    assert_eq!(
-        report.matches("\"left_out\": {\"nrmse\"").count(),
-        2 * 2,
-        "{report}"
-    );
+    for model in ["bouc_wen", "lugre"] {
+        let per_record = report[model]["per_record"].as_array().unwrap();
+        assert_eq!(per_record.len(), 2, "{report}");
+        for r in per_record {
+            assert!(r["left_out"]["nrmse"].as_f64().is_some(), "{report}");
+        }
+    }
     // The steadily rising voltage of the second record is held everywhere in [0, 2] V.
     assert!(!err.contains("have not seen the voltage held"), "{err}");
 

@@ -26,6 +26,7 @@ use crate::metrics::{rms, BenchMetrics};
 use crate::study::{self, StudyConfig};
 use criteria::{Summary, CRITERIA};
 use semiactive::excitation::{peak_abs, AccelUnit, G};
+use serde_json::{json, Map, Value as Json};
 use std::collections::{BTreeMap, HashSet};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
@@ -730,19 +731,15 @@ fn write_criteria(out: &Path, summary: &[CaseCriteria], with_draws: bool) -> Res
         "best_semi_active",
     ])
     .map_err(io)?;
-    let mut json = String::from("{\n  \"criteria\": [\n");
-    for (k, c) in CRITERIA.iter().enumerate() {
-        json.push_str(&format!(
-            "    {{\"name\": \"{}\", \"description\": \"{}\"}}{}\n",
-            c.name,
-            c.description(),
-            if k + 1 < CRITERIA.len() { "," } else { "" }
-        ));
-    }
-    json.push_str("  ],\n  \"cases\": [\n");
-    let num = crate::report::json_num;
-    for (ci, c) in summary.iter().enumerate() {
-        let mut parts = Vec::new();
+    let criteria: Vec<Json> = CRITERIA
+        .iter()
+        .map(|c| json!({"name": c.name, "description": c.description()}))
+        .collect();
+    let mut cases = Vec::new();
+    for c in summary {
+        let mut case = Map::new();
+        case.insert("case".into(), json!(c.case));
+        case.insert("label".into(), json!(c.label));
         for (k, cr) in CRITERIA.iter().enumerate() {
             for (label, s) in [("nominal", c.nominal[k]), ("drawn", c.drawn[k])] {
                 if label == "drawn" && !with_draws {
@@ -765,36 +762,30 @@ fn write_criteria(out: &Path, summary: &[CaseCriteria], with_draws: bool) -> Res
                     },
                 ])
                 .map_err(io)?;
-                parts.push(format!(
-                    "\"{}{}\": {{\"max\": {}, \"median\": {}, \"p16\": {}, \"p84\": {}, \"records\": {}{}}}",
-                    cr.name,
-                    if label == "drawn" { "_drawn" } else { "" },
-                    num(s.max),
-                    num(s.median),
-                    num(s.p16),
-                    num(s.p84),
-                    s.n,
-                    match (label, c.semi_active, c.draw_spread[k]) {
-                        ("nominal", true, _) => format!(", \"best_semi_active\": {}", c.best[k]),
-                        ("drawn", _, Some(x)) => format!(", \"draw_spread\": {}", num(x)),
-                        _ => String::new(),
-                    }
-                ));
+                let mut figures = json!({
+                    "max": s.max, "median": s.median, "p16": s.p16, "p84": s.p84, "records": s.n,
+                });
+                match (label, c.semi_active, c.draw_spread[k]) {
+                    ("nominal", true, _) => figures["best_semi_active"] = json!(c.best[k]),
+                    ("drawn", _, Some(x)) => figures["draw_spread"] = json!(x),
+                    _ => {}
+                }
+                let key = if label == "drawn" {
+                    format!("{}_drawn", cr.name)
+                } else {
+                    cr.name.to_string()
+                };
+                case.insert(key, figures);
             }
         }
-        json.push_str(&format!(
-            "    {{\"case\": \"{}\", \"label\": \"{}\", {}}}{}\n",
-            c.case,
-            c.label.replace('"', "'"),
-            parts.join(", "),
-            if ci + 1 < summary.len() { "," } else { "" }
-        ));
+        cases.push(Json::Object(case));
     }
-    json.push_str("  ]\n}\n");
     w.flush()
         .map_err(|e| format!("writing {}: {e}", path.display()))?;
-    let jpath = out.join("criteria.json");
-    std::fs::write(&jpath, json).map_err(|e| format!("cannot write {}: {e}", jpath.display()))
+    crate::report::write_json(
+        &out.join("criteria.json"),
+        &json!({"criteria": criteria, "cases": cases}),
+    )
 }
 
 fn print_criteria(summary: &[CaseCriteria], with_draws: bool) {

@@ -308,7 +308,7 @@ impl Coverage {
                  on the model's voltage lag (u' = eta (v - u)) and on the voltage form assumed \
                  (linear or saturating), not on a measurement; and {strokes}. Test the damper \
                  at constant intermediate voltages, or with a voltage that varies continuously \
-                 and slowly (docs/fit.md), and fit those records together (--record, repeated)",
+                 and slowly (docs/fit.md), and fit those records together (--measured, repeated)",
                 if unseen.is_empty() {
                     "between the levels".to_string()
                 } else {
