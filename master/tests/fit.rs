@@ -367,19 +367,16 @@ fn two_records_with_their_own_columns_are_fitted_together() {
 #[test]
 fn an_unknown_name_in_a_parameter_file_is_named() {
     let d = tmp("params");
-    let ssv = write(
-        &d,
-        "bad.ssv",
-        &master::ssv::ssv_text(
-            "bad",
-            "",
-            &[
-                ("vMax".into(), master::cosim::Value::Real(2.0)),
-                ("bw_c0z".into(), master::cosim::Value::Real(1.0)),
-            ],
-        )
-        .unwrap(),
-    );
+    // A parameter set file of Real values, named NAME.ssv in the test's folder.
+    let set = |name: &str, values: &[(&str, f64)]| {
+        let list: Vec<_> = values
+            .iter()
+            .map(|(n, v)| (n.to_string(), master::cosim::Value::Real(*v)))
+            .collect();
+        let text = master::ssv::ssv_text(name, "", &list).unwrap();
+        write(&d, &format!("{name}.ssv"), &text)
+    };
+    let ssv = set("bad", &[("vMax", 2.0), ("bw_c0z", 1.0)]);
     let (code, _, err) = cosim(&["run", "--duration", "0.1", "--parameter-file", &ssv]);
     assert_ne!(code, 0, "{err}");
     assert!(err.contains("unknown parameter \"bw_c0z\""), "{err}");
@@ -387,20 +384,14 @@ fn an_unknown_name_in_a_parameter_file_is_named() {
 
     let plant = project_data::packed_fmu("IsolatedStructure");
     let ctrl = project_data::packed_fmu("MRDamperController");
-    let ok = write(
-        &d,
-        "ok.ssv",
-        &master::ssv::ssv_text(
-            "ok",
-            "",
-            &[
-                ("vMax".into(), master::cosim::Value::Real(2.0)),
-                ("bw_k1".into(), master::cosim::Value::Real(10.0)),
-                ("ctrl.rho".into(), master::cosim::Value::Real(0.2)),
-                ("sigma0a_init".into(), master::cosim::Value::Real(3.0e4)),
-            ],
-        )
-        .unwrap(),
+    let ok = set(
+        "ok",
+        &[
+            ("vMax", 2.0),
+            ("bw_k1", 10.0),
+            ("ctrl.rho", 0.2),
+            ("sigma0a_init", 3.0e4),
+        ],
     );
     let (p, c) =
         master::params::route_parameter_files(&[PathBuf::from(ok)], &plant, Some(&ctrl)).unwrap();
