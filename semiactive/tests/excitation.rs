@@ -124,3 +124,32 @@ fn malformed_records_name_the_line() {
     .unwrap();
     assert_eq!((ok.dt, ok.samples.clone()), (0.02, vec![1.0, -0.5]));
 }
+
+/// The samples are summed in the pass that rotates the phasors; each must be the same to the bit
+/// as the sum taken before the rotation, also for lengths that are not whole multiples of the
+/// re-seeding interval (the test above checks what the sum is).
+#[test]
+fn band_limited_random_summed_while_rotating_is_the_same_to_the_bit() {
+    for (seed, duration, dt) in [
+        (1, 60.0, 1e-3),
+        (7, 3.0137, 1e-3),
+        (3, 1.0, 3.7e-4),
+        (9, 0.004, 1e-3),
+    ] {
+        let m = BandLimitedRandom {
+            seed,
+            duration,
+            dt,
+            ..Default::default()
+        };
+        let (fused, reference) = (m.samples(), m.samples_summed_then_rotated());
+        assert_eq!(fused.len(), reference.len());
+        for (k, (a, b)) in fused.iter().zip(&reference).enumerate() {
+            assert_eq!(
+                a.to_bits(),
+                b.to_bits(),
+                "seed {seed}, {duration} s: sample {k}"
+            );
+        }
+    }
+}
