@@ -195,6 +195,8 @@ pub struct Fmu {
     pub resource_uri: CString,
     pub resource_dir: PathBuf,
     pub api: Api,
+    /// Real parameters set to other start values ([`Fmu::set_start`]), by value reference.
+    pub setup: Vec<(u32, f64)>,
     dir: PathBuf,
 }
 
@@ -395,8 +397,32 @@ impl Fmu {
             resource_uri,
             resource_dir,
             api,
+            setup: Vec::new(),
             dir,
         })
+    }
+
+    /// Give the Real parameter `name` the start value `value` for the campaign: the fuzzer sets it
+    /// after each fmi2Instantiate and fmi2Reset, and draws the parameter's values around it. For a
+    /// start value that costs less, e.g. a GroundMotion of 2 s, whose 60 s default takes most of
+    /// a campaign under valgrind in arithmetic the campaign does not test.
+    pub fn set_start(&mut self, name: &str, value: f64) -> Result<(), String> {
+        let fmu = &self.name;
+        let var = self
+            .vars
+            .iter_mut()
+            .find(|v| v.name == name)
+            .ok_or_else(|| format!("{fmu} has no variable {name}"))?;
+        if var.ty != Ty::Real || var.causality != "parameter" {
+            return Err(format!("{fmu}.{name} is not a Real parameter"));
+        }
+        if !var.accepts(value) {
+            return Err(format!("{fmu}.{name} = {value} is outside its range"));
+        }
+        var.start = Some(value);
+        self.setup.retain(|(vr, _)| *vr != var.vr);
+        self.setup.push((var.vr, value));
+        Ok(())
     }
 
     pub fn var(&self, vr: u32) -> Option<&Var> {

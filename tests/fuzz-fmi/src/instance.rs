@@ -204,7 +204,25 @@ impl Seq<'_> {
             perturbed: false,
             discard_logged: true,
         });
+        self.apply_setup(self.insts.len() - 1);
         true
+    }
+
+    /// Set the FMU's [`Fmu::setup`] values (legal calls, fmi2OK expected): after fmi2Instantiate
+    /// and fmi2Reset, when the instance holds its start values.
+    pub(crate) fn apply_setup(&mut self, i: usize) {
+        for (vr, value) in self.fmus[self.f].setup.clone() {
+            let c = self.insts[i].c;
+            // SAFETY: a live instance, one value reference and one value.
+            let got = unsafe { (self.fmus[self.f].api.set_real)(c, &vr, 1, &value) };
+            self.check(
+                Some(i),
+                &format!("fmi2SetReal(vr {vr} = {value}) (setup)"),
+                "legal",
+                Expect::Ok,
+                got,
+            );
+        }
     }
 
     pub(crate) fn free_instance(&mut self, i: usize) {

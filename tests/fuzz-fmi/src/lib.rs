@@ -467,7 +467,7 @@ impl Seq<'_> {
     }
 }
 
-/// Open the FMUs `names` (file stems) in `dir`.
+/// Open the FMUs `names` (file stems) in `dir`, with the [`CAMPAIGN_STARTS`] of those among them.
 pub fn open_fmus(dir: &Path, names: &[&str]) -> Result<Vec<Fmu>, String> {
     names
         .iter()
@@ -479,10 +479,21 @@ pub fn open_fmus(dir: &Path, names: &[&str]) -> Result<Vec<Fmu>, String> {
                     p.display()
                 ));
             }
-            Fmu::open(&p)
+            let mut fmu = Fmu::open(&p)?;
+            for (_, name, value) in CAMPAIGN_STARTS.iter().filter(|(f, _, _)| f == n) {
+                fmu.set_start(name, *value)?;
+            }
+            Ok(fmu)
         })
         .collect()
 }
+
+/// Start values the campaigns give (FMU, Real parameter, value; [`Fmu::set_start`]): a
+/// GroundMotion of 2 s instead of 60. Its samples, made at each initialization (1200 cosines at
+/// 60 001 points by default), took 10.3 s of the 300-sequence campaign's 10.8 s natively and
+/// most of its 12 minutes under valgrind, in arithmetic the campaign does not test; with 2 s
+/// the campaign takes 0.5 s natively.
+pub const CAMPAIGN_STARTS: &[(&str, &str, f64)] = &[("GroundMotion", "duration", 2.0)];
 
 /// Run a campaign over `fmus` (sequence k uses FMU k mod len).
 pub fn campaign(fmus: &[Fmu], cfg: &Config) -> Report {

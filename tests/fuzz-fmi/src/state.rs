@@ -108,6 +108,7 @@ impl Seq<'_> {
                     inst.start = 0.0;
                     inst.stop = None;
                     inst.perturbed = false;
+                    self.apply_setup(i);
                 }
             }
         }

@@ -90,3 +90,56 @@ fn extreme_steps_and_inputs_are_handled() {
     );
     assert!(report.ok(), "{}", report.summary());
 }
+
+/// The campaigns' start values (`CAMPAIGN_STARTS`) are set in every GroundMotion instance: one
+/// call per instantiation and reset (counted against the same campaign without them); with one
+/// the model refuses at initialization (a duration of 0 is in the declared range, but the
+/// model needs it > 0), the initializations the oracle expects to succeed fail; and a start
+/// value that is not a Real parameter's, or out of its range, is refused by name.
+#[test]
+fn the_campaigns_start_values_are_set_in_every_instance() {
+    let mut fmus = open_fmus(&default_fmu_dir(), &["GroundMotion"]).unwrap();
+    let cfg = Config {
+        seed: 1,
+        first: 0,
+        sequences: 20,
+        calls: 60,
+        extreme: false,
+    };
+    // One setup call per instantiation and per reset: the same sequences without them make
+    // that many calls fewer.
+    let with = campaign(&fmus, &cfg);
+    assert!(with.ok(), "{}", with.summary());
+    let setup = std::mem::take(&mut fmus[0].setup);
+    let without = campaign(&fmus, &cfg);
+    let instances = with.statuses["instance"];
+    assert!(
+        with.calls - without.calls >= instances,
+        "{} calls with the setup, {} without, {instances} instances",
+        with.calls,
+        without.calls
+    );
+    fmus[0].setup = setup;
+    fmus[0].set_start("duration", 0.0).unwrap();
+    let report = campaign(&fmus, &cfg);
+    assert!(
+        report
+            .failures
+            .iter()
+            .any(|f| f.contains("fmi2ExitInitializationMode") && f.contains("expected Ok")),
+        "{}",
+        report.summary()
+    );
+    let g = &mut fmus[0];
+    for (name, value, why) in [
+        ("nosuch", 1.0, "GroundMotion has no variable nosuch"),
+        ("motion", 1.0, "GroundMotion.motion is not a Real parameter"),
+        (
+            "duration",
+            -1.0,
+            "GroundMotion.duration = -1 is outside its range",
+        ),
+    ] {
+        assert_eq!(g.set_start(name, value).unwrap_err(), why);
+    }
+}
