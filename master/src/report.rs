@@ -238,6 +238,7 @@ pub fn write_json(path: &Path, value: &Value) -> Result<(), String> {
     std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
 }
 
+/// The lab-model study's summary.json: [`write_rows_json`] with case (b) as the base.
 pub fn write_summary_json(
     path: &Path,
     motion: &str,
