@@ -5,8 +5,10 @@ use crate::cosim::{
     parse_connection, standard_connections, ClosedLoop, Connection, Fmu, RunOutcome, TimeGrid,
     Value,
 };
+use crate::metrics::rms;
 use crate::motion::Motion;
 use crate::report;
+use semiactive::excitation::peak_abs;
 use std::path::PathBuf;
 
 /// What to run and where to write it.
@@ -113,25 +115,27 @@ pub fn run(opts: &RunOptions, m: &Motion, h: f64) -> Result<(), String> {
     }
     report::write_record_csv(out, &rec, 1)?;
     let json = out.with_extension("json");
-    let mut s = format!("{{\n  \"ground_motion\": \"{}\",\n  \"rows\": {},\n  \"elapsed_s\": {elapsed},\n  \"completed\": {},\n", m.name.replace('"', "'"), rec.rows.len(), err.is_none());
-    if let Some(e) = &err {
-        s.push_str(&format!("  \"error\": \"{}\",\n", e.replace('"', "'")));
-    }
-    s.push_str("  \"columns\": {\n");
-    let cols: Vec<String> = rec
+    let columns: serde_json::Map<String, serde_json::Value> = rec
         .columns
         .iter()
         .skip(1)
         .map(|c| {
             let v = rec.column(c).unwrap_or_default();
-            let peak = v.iter().fold(0.0f64, |a, x| a.max(x.abs()));
-            let rms = (v.iter().map(|x| x * x).sum::<f64>() / v.len().max(1) as f64).sqrt();
-            format!("    \"{c}\": {{\"peak\": {peak}, \"rms\": {rms}}}")
+            let figures = serde_json::json!({"peak": peak_abs(&v), "rms": rms(&v)});
+            (c.clone(), figures)
         })
         .collect();
-    s.push_str(&cols.join(",\n"));
-    s.push_str("\n  }\n}\n");
-    std::fs::write(&json, s).map_err(|e| format!("cannot write {}: {e}", json.display()))?;
+    let mut summary = serde_json::json!({
+        "ground_motion": m.name,
+        "rows": rec.rows.len(),
+        "elapsed_s": elapsed,
+        "completed": err.is_none(),
+    });
+    if let Some(e) = &err {
+        summary["error"] = serde_json::json!(e);
+    }
+    summary["columns"] = serde_json::Value::Object(columns);
+    report::write_json(&json, &summary)?;
     println!(
         "{} rows in {elapsed:.2} s ({}) written to {} and {}",
         rec.rows.len(),

@@ -560,3 +560,41 @@ fn a_run_leaves_no_extracted_fmus_behind() {
         assert!(left.is_empty(), "left in TMPDIR: {left:?}");
     }
 }
+
+/// `cosim run`'s JSON beside its CSV names the motion as given, even a path with a quote and a
+/// backslash, and its peaks are those of the CSV's columns.
+#[test]
+fn the_run_summary_keeps_the_motions_path_and_the_csvs_peaks() {
+    let d = tmp("run-json").join("q\"uo\\te");
+    std::fs::create_dir_all(&d).unwrap();
+    let motion = d.join("rec.csv");
+    let rows: String = (0..101)
+        .map(|k| format!("{}, {}\n", k as f64 * 0.01, (k as f64 * 0.3).sin()))
+        .collect();
+    std::fs::write(&motion, format!("time [s], ag [m/s2]\n{rows}")).unwrap();
+    let out = d.join("run.csv");
+    let (m, o) = (motion.to_str().unwrap(), out.to_str().unwrap());
+    let (code, _, err) = cosim(&["run", "--motion", m, "--out", o]);
+    assert_eq!(code, 0, "{err}");
+    let text = std::fs::read_to_string(d.join("run.json")).unwrap();
+    let summary: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert!(
+        summary["ground_motion"]
+            .as_str()
+            .unwrap()
+            .contains("q\"uo\\te"),
+        "{text}"
+    );
+    assert_eq!(summary["completed"], true, "{text}");
+    let csv = std::fs::read_to_string(&out).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(summary["rows"], rows.len(), "{text}");
+    for (j, name) in header.iter().enumerate().skip(1) {
+        let peak = rows.iter().fold(0.0f64, |p, r| p.max(r[j].abs()));
+        assert_eq!(summary["columns"][name]["peak"], peak, "{name}: {text}");
+    }
+}
